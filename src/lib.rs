@@ -1,0 +1,15 @@
+//! limms: a multi-modal multi-agent motion planner for LIMMS latching modular
+//! robots. A scenario is split by ADMM into a MIP (modes, connections,
+//! contacts, box dynamics, environment regions) and per-time-step NLPs
+//! (rotation-matrix kinematics, separating planes, moment balance); a polish
+//! step makes the final plan feasible and an independent checker verifies it.
+#![warn(missing_docs)]
+
+extern crate cbc_src;
+
+pub mod error;
+pub mod model;
+pub mod scenario;
+pub mod solve;
+
+pub use error::{Error, Result};

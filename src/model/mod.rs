@@ -1,0 +1,179 @@
+//! Geometry of the world the planner reasons about: convex polytopes
+//! (environment regions, goal and start regions), boxes with their side-face
+//! anchors, and the robot chain.
+
+mod polytope;
+
+pub use polytope::{Facet, Polytope};
+
+use crate::scenario::{JointAxis, Robot, Scenario};
+
+/// Number of frames of a unit: base latch (0), six joints (1..6), tip latch (7).
+pub const FRAMES: usize = 8;
+/// Number of links of a unit.
+pub const LINKS: usize = 7;
+/// Number of side-face anchors of a box.
+pub const BOX_FACES: usize = 4;
+
+/// One end of a unit; either may latch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum End {
+    /// Frame 0.
+    Base,
+    /// Frame 7.
+    Tip,
+}
+
+impl End {
+    /// Both ends, base first.
+    pub const BOTH: [End; 2] = [End::Base, End::Tip];
+
+    /// Index of the end's frame.
+    pub fn frame(self) -> usize {
+        match self {
+            End::Base => 0,
+            End::Tip => FRAMES - 1,
+        }
+    }
+
+    /// Index of the frame next to the end (the end link's other point).
+    pub fn inner_frame(self) -> usize {
+        match self {
+            End::Base => 1,
+            End::Tip => FRAMES - 2,
+        }
+    }
+
+    /// Index of the end link.
+    pub fn link(self) -> usize {
+        match self {
+            End::Base => 0,
+            End::Tip => LINKS - 1,
+        }
+    }
+
+    /// The other end.
+    pub fn other(self) -> End {
+        match self {
+            End::Base => End::Tip,
+            End::Tip => End::Base,
+        }
+    }
+
+    /// Name used in plan.json.
+    pub fn name(self) -> &'static str {
+        match self {
+            End::Base => "base",
+            End::Tip => "tip",
+        }
+    }
+
+    /// 0 for base, 1 for tip.
+    pub fn index(self) -> usize {
+        match self {
+            End::Base => 0,
+            End::Tip => 1,
+        }
+    }
+}
+
+/// Outward unit normals of a box's four side faces, in anchor order
+/// (+x, −x, +y, −y). Anchor s sits at the centre of face s.
+pub const FACE_NORMALS: [[f64; 3]; BOX_FACES] =
+    [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]];
+
+/// Names of the four side faces, in anchor order.
+pub const FACE_NAMES: [&str; BOX_FACES] = ["+x", "-x", "+y", "-y"];
+
+/// o[s]: offset from a box centre to the centre of side face s.
+pub fn face_offset(size: [f64; 3], face: usize) -> [f64; 3] {
+    let n = FACE_NORMALS[face];
+    [n[0] * size[0] / 2.0, n[1] * size[1] / 2.0, n[2] * size[2] / 2.0]
+}
+
+/// Offsets from a box centre to its 8 corners.
+pub fn corner_offsets(size: [f64; 3]) -> [[f64; 3]; 8] {
+    let h = [size[0] / 2.0, size[1] / 2.0, size[2] / 2.0];
+    let mut out = [[0.0; 3]; 8];
+    for (i, c) in out.iter_mut().enumerate() {
+        for k in 0..3 {
+            c[k] = if (i >> k) & 1 == 1 { h[k] } else { -h[k] };
+        }
+    }
+    out
+}
+
+/// Sum of the link lengths: the largest distance between a unit's two ends.
+pub fn chain_length(robot: &Robot) -> f64 {
+    robot.link_lengths.iter().sum()
+}
+
+/// Whether joint `k` (1..=6, between link k−1 and link k) twists about the link axis.
+pub fn joint_is_twist(robot: &Robot, joint: usize) -> bool {
+    robot.joint_axes[joint - 1] == JointAxis::Twist
+}
+
+/// The geometry derived once from a scenario and shared by every formulation.
+#[derive(Debug, Clone)]
+pub struct World {
+    /// Environment regions in scenario order.
+    pub regions: Vec<Polytope>,
+    /// Floor height of each region (`Some` for ground regions).
+    pub floors: Vec<Option<f64>>,
+    /// Goal region of each box.
+    pub goals: Vec<Polytope>,
+    /// Start region of the units.
+    pub start_region: Polytope,
+    /// Axis-aligned bounds of everything (regions), used for big-M values.
+    pub bounds: ([f64; 3], [f64; 3]),
+}
+
+impl World {
+    /// Builds the geometry of a validated scenario.
+    pub fn new(scenario: &Scenario) -> World {
+        let regions: Vec<Polytope> = scenario
+            .regions
+            .iter()
+            .map(|r| Polytope::from_shape(&r.shape).expect("validated"))
+            .collect();
+        let floors = scenario
+            .regions
+            .iter()
+            .zip(&regions)
+            .map(|(r, p)| match r.kind {
+                crate::scenario::RegionKind::Ground => p.floor(),
+                crate::scenario::RegionKind::Air => None,
+            })
+            .collect();
+        let goals = scenario
+            .boxes
+            .iter()
+            .map(|b| Polytope::from_shape(&b.goal.shape).expect("validated"))
+            .collect();
+        let start_region = Polytope::from_shape(&scenario.units.start_region).expect("validated");
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for p in &regions {
+            for v in &p.vertices {
+                for k in 0..3 {
+                    lo[k] = lo[k].min(v[k]);
+                    hi[k] = hi[k].max(v[k]);
+                }
+            }
+        }
+        World {
+            regions,
+            floors,
+            goals,
+            start_region,
+            bounds: (lo, hi),
+        }
+    }
+
+    /// The largest extent of the workspace along any axis, m.
+    pub fn extent(&self) -> f64 {
+        (0..3)
+            .map(|k| self.bounds.1[k] - self.bounds.0[k])
+            .fold(0.0, f64::max)
+    }
+}

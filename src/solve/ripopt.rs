@@ -1,0 +1,113 @@
+//! ripopt (pure-Rust interior point, after Ipopt) adapter.
+
+use super::nlp::{CompiledNlp, NlpBackend, NlpSettings, NlpSolution, NlpStatus};
+
+/// The ripopt backend.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Ripopt;
+
+struct Problem<'a>(&'a CompiledNlp);
+
+impl ripopt::NlpProblem for Problem<'_> {
+    fn num_variables(&self) -> usize {
+        self.0.num_variables()
+    }
+    fn num_constraints(&self) -> usize {
+        self.0.num_constraints()
+    }
+    fn bounds(&self, x_l: &mut [f64], x_u: &mut [f64]) {
+        x_l.copy_from_slice(&self.0.lower);
+        x_u.copy_from_slice(&self.0.upper);
+    }
+    fn constraint_bounds(&self, g_l: &mut [f64], g_u: &mut [f64]) {
+        g_l.copy_from_slice(&self.0.row_lower);
+        g_u.copy_from_slice(&self.0.row_upper);
+    }
+    fn initial_point(&self, x0: &mut [f64]) {
+        x0.copy_from_slice(&self.0.initial);
+    }
+    fn objective(&self, x: &[f64], _new_x: bool, obj: &mut f64) -> bool {
+        *obj = self.0.objective.eval(x);
+        obj.is_finite()
+    }
+    fn gradient(&self, x: &[f64], _new_x: bool, grad: &mut [f64]) -> bool {
+        self.0.gradient(x, grad);
+        true
+    }
+    fn constraints(&self, x: &[f64], _new_x: bool, g: &mut [f64]) -> bool {
+        for (gi, r) in g.iter_mut().zip(&self.0.rows) {
+            *gi = r.eval(x);
+        }
+        g.iter().all(|v| v.is_finite())
+    }
+    fn jacobian_structure(&self) -> (Vec<usize>, Vec<usize>) {
+        self.0.jacobian_structure()
+    }
+    fn jacobian_values(&self, x: &[f64], _new_x: bool, vals: &mut [f64]) -> bool {
+        self.0.jacobian_values(x, vals);
+        true
+    }
+    fn hessian_structure(&self) -> (Vec<usize>, Vec<usize>) {
+        self.0.hessian_structure()
+    }
+    fn hessian_values(
+        &self,
+        _x: &[f64],
+        _new_x: bool,
+        obj_factor: f64,
+        lambda: &[f64],
+        vals: &mut [f64],
+    ) -> bool {
+        self.0.hessian_values(obj_factor, lambda, vals);
+        true
+    }
+}
+
+impl NlpBackend for Ripopt {
+    fn name(&self) -> &'static str {
+        "ripopt"
+    }
+
+    fn solve(&self, problem: &CompiledNlp, s: &NlpSettings) -> NlpSolution {
+        let clock = std::time::Instant::now();
+        if problem.num_variables() == 0 {
+            return NlpSolution {
+                status: NlpStatus::Optimal,
+                x: problem.base.clone(),
+                objective: problem.objective.constant,
+                iterations: 0,
+                seconds: 0.0,
+            };
+        }
+        let options = ripopt::SolverOptions {
+            tol: s.tolerance,
+            constr_viol_tol: s.constraint_tolerance,
+            max_iter: s.max_iterations,
+            max_wall_time: s.time_limit,
+            print_level: if s.log { 5 } else { 0 },
+            ..ripopt::SolverOptions::default()
+        };
+        let r = ripopt::solve(&Problem(problem), &options);
+        use ripopt::SolveStatus as S;
+        let status = match r.status {
+            S::Optimal => NlpStatus::Optimal,
+            S::Acceptable => NlpStatus::Acceptable,
+            S::Infeasible | S::LocalInfeasibility => NlpStatus::Infeasible,
+            S::MaxIterations => NlpStatus::IterationLimit,
+            S::MaxTimeExceeded => NlpStatus::TimeLimit,
+            other => NlpStatus::Failed(format!("{other:?}")),
+        };
+        let x_free = if r.x.iter().all(|v| v.is_finite()) && r.x.len() == problem.num_variables() {
+            r.x
+        } else {
+            problem.initial.clone()
+        };
+        NlpSolution {
+            status,
+            objective: problem.objective.eval(&x_free),
+            x: problem.expand(&x_free),
+            iterations: r.iterations,
+            seconds: clock.elapsed().as_secs_f64(),
+        }
+    }
+}
