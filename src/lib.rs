@@ -7,8 +7,15 @@
 
 extern crate cbc_src;
 
+pub mod admm;
+pub mod check;
 pub mod error;
+pub mod formulation;
 pub mod model;
+pub mod output;
+pub mod planner;
+pub mod polish;
+pub mod precheck;
 pub mod scenario;
 pub mod solve;
 

@@ -1,1 +1,289 @@
-fn main(){}
+//! The `limms` command line: parses arguments, calls the library, prints.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+
+use clap::{Parser, Subcommand};
+
+use limms::output::plan::Plan;
+use limms::planner::{plan, PlanSettings};
+use limms::scenario::{builtin, builtin_names, Scenario};
+use limms::solve::MipSolverChoice;
+use limms::Error;
+
+/// Exit codes (documented in README.md).
+mod exit {
+    pub const CHECK_FAILED: u8 = 1;
+    pub const INVALID_INPUT: u8 = 2;
+    pub const INFEASIBLE: u8 = 3;
+    pub const SOLVER_FAILURE: u8 = 4;
+    pub const INTERRUPTED: u8 = 5;
+    pub const IO: u8 = 6;
+}
+
+#[derive(Parser)]
+#[command(name = "limms", version, about = "Multi-modal multi-agent planner for LIMMS latching modular robots")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// List the built-in scenarios.
+    Scenarios,
+    /// Plan a scenario (built-in name or TOML path) and write DIR/plan.json.
+    Plan {
+        /// Built-in scenario name or path to a TOML file.
+        scenario: String,
+        /// Output directory (default: out/<scenario name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Maximum ADMM iterations.
+        #[arg(long, default_value_t = 15)]
+        iterations: usize,
+        /// Time limit of every MIP solve, seconds.
+        #[arg(long, default_value_t = 60.0)]
+        time_limit: f64,
+        /// MIP solver.
+        #[arg(long, value_enum, default_value_t = MipArg::Highs)]
+        mip: MipArg,
+        /// Print nothing but errors.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// Write the scenario's first ADMM MIP (modes, regions, dynamics) as free MPS.
+    ExportMip {
+        /// Built-in scenario name or path to a TOML file.
+        scenario: String,
+        /// Output file.
+        file: PathBuf,
+    },
+    /// Re-verify a plan; exits 0 only if every constraint family holds.
+    Check {
+        /// plan.json to verify.
+        plan: PathBuf,
+        /// Also verify that the plan's embedded scenario equals this file (or built-in name).
+        #[arg(long)]
+        scenario: Option<String>,
+        /// Tolerance in SI units.
+        #[arg(long, default_value_t = 1e-6)]
+        tolerance: f64,
+    },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum MipArg {
+    Highs,
+    Cbc,
+}
+
+fn code_of(e: &Error) -> u8 {
+    match e {
+        Error::Parse { .. } | Error::Invalid { .. } | Error::Plan(_) => exit::INVALID_INPUT,
+        Error::Infeasible(_) => exit::INFEASIBLE,
+        Error::Solver { .. } => exit::SOLVER_FAILURE,
+        Error::Io { .. } => exit::IO,
+    }
+}
+
+fn fail(e: Error) -> ExitCode {
+    eprintln!("error: {e}");
+    ExitCode::from(code_of(&e))
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Scenarios => {
+            for name in builtin_names() {
+                let desc = builtin(name)
+                    .and_then(|b| Scenario::from_toml(b.toml, b.name).ok())
+                    .map(|s| s.description)
+                    .unwrap_or_default();
+                println!("{name:<16} {desc}");
+            }
+            ExitCode::SUCCESS
+        }
+        Command::Plan {
+            scenario,
+            out,
+            iterations,
+            time_limit,
+            mip,
+            quiet,
+        } => run_plan(&scenario, out, iterations, time_limit, mip, quiet),
+        Command::ExportMip { scenario, file } => {
+            let s = match Scenario::load(&scenario) {
+                Ok(s) => s,
+                Err(e) => return fail(e),
+            };
+            let world = limms::model::World::new(&s);
+            let mip = limms::formulation::mip::MipFormulation::new(&s, &world);
+            match limms::output::write_atomic(&file, mip.model.to_mps().as_bytes()) {
+                Ok(()) => {
+                    println!("wrote {} ({} columns, {} binary, {} rows)", file.display(), mip.model.columns.len(), mip.model.integer_count(), mip.model.rows.len());
+                    ExitCode::SUCCESS
+                }
+                Err(e) => fail(e),
+            }
+        }
+        Command::Check {
+            plan,
+            scenario,
+            tolerance,
+        } => run_check(&plan, scenario.as_deref(), tolerance),
+    }
+}
+
+fn run_plan(name: &str, out: Option<PathBuf>, iterations: usize, time_limit: f64, mip: MipArg, quiet: bool) -> ExitCode {
+    let scenario = match Scenario::load(name) {
+        Ok(s) => s,
+        Err(e) => return fail(e),
+    };
+    if iterations == 0 {
+        return fail(Error::invalid("command line", "--iterations", 0, "an integer ≥ 1"));
+    }
+    if !(time_limit.is_finite() && time_limit > 0.0) {
+        return fail(Error::invalid("command line", "--time-limit", time_limit, "a number of seconds > 0"));
+    }
+    let mut settings = PlanSettings::default();
+    settings.admm.iterations = iterations;
+    settings.admm.mip.time_limit = time_limit;
+    settings.mip_solver = match mip {
+        MipArg::Cbc => MipSolverChoice::Cbc,
+        MipArg::Highs => MipSolverChoice::Highs,
+    };
+    let stop = Arc::new(AtomicBool::new(false));
+    {
+        let stop = stop.clone();
+        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::SeqCst));
+    }
+    let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&scenario.name));
+    if !quiet {
+        println!("planning `{}`: T = {} knots, {} unit(s), {} box(es)", scenario.name, scenario.horizon, scenario.units.count, scenario.boxes.len());
+    }
+    let mut progress = |r: &limms::admm::IterationReport| {
+        if !quiet {
+            println!(
+                "  iter {:>2}  r_pB {:.2e}/{:.2e}  r_pL {:.2e}/{:.2e}  r_RL {:.2e}/{:.2e}  MIP {:>6.2}s ({})  NLP {:>6.2}s{}",
+                r.iteration,
+                r.residuals.box_position.mean,
+                r.residuals.box_position.max,
+                r.residuals.joint_position.mean,
+                r.residuals.joint_position.max,
+                r.residuals.joint_rotation.mean,
+                r.residuals.joint_rotation.max,
+                r.mip_seconds,
+                r.mip_status,
+                r.nlp_seconds,
+                if r.nlp_failures > 0 { format!("  ({} knot NLPs not converged)", r.nlp_failures) } else { String::new() }
+            );
+        }
+    };
+    let result = plan(&scenario, &settings, &stop, &mut progress);
+    let p = match result {
+        Ok(p) => p,
+        Err(e) => return fail(e),
+    };
+    let path = dir.join("plan.json");
+    if let Err(e) = limms::output::write_plan(&path, &p) {
+        return fail(e);
+    }
+    if !quiet {
+        print_summary(&p);
+        println!("wrote {}", path.display());
+    }
+    if !p.complete {
+        eprintln!("interrupted: wrote the best plan so far (\"complete\": false)");
+        return ExitCode::from(exit::INTERRUPTED);
+    }
+    if !p.check.passed {
+        eprintln!("the plan does not pass the checker (max violation {:.3e}); see `limms check {}`", p.check.max_violation, path.display());
+        return ExitCode::from(exit::CHECK_FAILED);
+    }
+    ExitCode::SUCCESS
+}
+
+fn print_summary(p: &Plan) {
+    let st = &p.stats;
+    let last = p.admm.iterations.last();
+    println!("summary:");
+    println!("  ADMM iterations      {}{}", p.admm.iterations.len(), if p.admm.converged { " (converged)" } else { "" });
+    if let Some(r) = last {
+        println!(
+            "  final residuals      r_pB mean {:.3e} max {:.3e} m | r_pL mean {:.3e} max {:.3e} m | r_RL mean {:.3e} max {:.3e}",
+            r.residuals.box_position.mean,
+            r.residuals.box_position.max,
+            r.residuals.joint_position.mean,
+            r.residuals.joint_position.max,
+            r.residuals.joint_rotation.mean,
+            r.residuals.joint_rotation.max
+        );
+    }
+    println!(
+        "  max violation        before polish {:.3e}, after polish {:.3e} (polish {})",
+        p.polish.max_violation_before, p.polish.max_violation_after, p.polish.status
+    );
+    println!(
+        "  seconds              MIP {:.2} | NLP {:.2} | polish {:.2} | total {:.2}",
+        st.mip_seconds, st.nlp_seconds, st.polish_seconds, st.total_seconds
+    );
+    println!(
+        "  MIP ({})            {} continuous + {} binary columns, {} rows",
+        st.mip_solver, st.mip_continuous, st.mip_binary, st.mip_rows
+    );
+    println!(
+        "  polish NLP ({})  {} variables, {} equality + {} inequality rows",
+        st.nlp_solver, st.nlp_variables, st.nlp_equalities, st.nlp_inequalities
+    );
+    println!(
+        "  check                {} (max violation {:.3e}, tolerance {:.0e})",
+        if p.check.passed { "passed" } else { "FAILED" },
+        p.check.max_violation,
+        p.check.tolerance
+    );
+}
+
+fn run_check(path: &std::path::Path, scenario: Option<&str>, tolerance: f64) -> ExitCode {
+    let p = match limms::output::read_plan(path) {
+        Ok(p) => p,
+        Err(e) => return fail(e),
+    };
+    if let Some(name) = scenario {
+        match Scenario::load(name) {
+            Ok(s) if s == p.scenario => {}
+            Ok(_) => {
+                eprintln!("error: the plan's embedded scenario differs from `{name}`");
+                return ExitCode::from(exit::CHECK_FAILED);
+            }
+            Err(e) => return fail(e),
+        }
+    }
+    if let Err(e) = p.scenario.validate("plan.scenario") {
+        return fail(e);
+    }
+    let report = limms::check::check_plan(&p, tolerance);
+    for f in &report.families {
+        println!(
+            "{:<12} {:<6} worst {:.3e}  {}",
+            f.family,
+            if f.passed { "ok" } else { "FAIL" },
+            f.max_violation,
+            f.worst
+        );
+    }
+    println!(
+        "{} (max violation {:.3e}, tolerance {:.0e})",
+        if report.passed { "plan passes" } else { "plan FAILS" },
+        report.max_violation,
+        tolerance
+    );
+    if report.passed {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(exit::CHECK_FAILED)
+    }
+}

@@ -167,7 +167,7 @@ impl MipModel {
                 let _ = writeln!(s, " M{j} 'MARKER' '{which}'");
                 in_int = c.integer;
             }
-            if c.objective != 0.0 {
+            if c.objective != 0.0 || by_col[j].is_empty() {
                 let _ = writeln!(s, " x{j} obj {}", c.objective);
             }
             for &(i, a) in &by_col[j] {

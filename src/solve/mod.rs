@@ -3,6 +3,7 @@
 
 pub mod cbc;
 pub mod expr;
+pub mod highs;
 pub mod mip;
 pub mod nlp;
 pub mod ripopt;
@@ -17,6 +18,8 @@ pub use nlp::{CompiledNlp, NlpBackend, NlpModel, NlpSettings, NlpSolution, NlpSt
 pub enum MipSolverChoice {
     /// COIN-OR CBC.
     Cbc,
+    /// HiGHS (default).
+    Highs,
 }
 
 impl MipSolverChoice {
@@ -24,6 +27,7 @@ impl MipSolverChoice {
     pub fn backend(self) -> Box<dyn MipBackend> {
         match self {
             MipSolverChoice::Cbc => Box::new(cbc::Cbc),
+            MipSolverChoice::Highs => Box::new(highs::Highs),
         }
     }
 }

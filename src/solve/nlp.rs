@@ -122,6 +122,15 @@ pub enum NlpStatus {
 }
 
 impl NlpStatus {
+    /// `self` unless `other` is better (optimal stays optimal).
+    pub fn max_with(self, other: NlpStatus) -> NlpStatus {
+        if other == NlpStatus::Optimal {
+            other
+        } else {
+            self
+        }
+    }
+
     /// Whether the point is a converged solution.
     pub fn converged(&self) -> bool {
         matches!(self, NlpStatus::Optimal | NlpStatus::Acceptable)

@@ -1,0 +1,488 @@
+//! ADMM between the MIP and the per-knot NLPs (the paper's Algorithm 1, with
+//! the corrected dual update w ← w + (var1 − var2)).
+//!
+//! Consensus runs in scaled units (positions in m, forces / f_max, latch
+//! moments / τ_max) over the quantities both sides constrain: box positions,
+//! joint points, contact forces and latch moments. The MIP gets an L1
+//! penalty W·|var1 − var2 + w| (open-source MIP solvers take no quadratic
+//! objective with integers), the NLPs the quadratic W·‖var2 − (var1 + w)‖².
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::formulation::mip::MipFormulation;
+use crate::formulation::nlp::{KnotState, NlpBuilder};
+use crate::formulation::StepModes;
+use crate::model::{World, BOX_FACES, FRAMES, LINKS};
+use crate::scenario::Scenario;
+use crate::solve::{CompiledNlp, Expr, MipBackend, MipSettings, NlpBackend, NlpSettings, NlpStatus, Var};
+use crate::{Error, Result};
+
+/// Settings of the ADMM loop, with documented defaults.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AdmmSettings {
+    /// Maximum ADMM iterations (default 15, as in the paper).
+    pub iterations: usize,
+    /// ρ: growth of the consensus weights per iteration (default 1.3).
+    pub rho: f64,
+    /// W⁰: initial consensus weight (default 1).
+    pub initial_weight: f64,
+    /// Stop when the mean box and joint position residuals are below this, m (default 1e-3).
+    pub tolerance: f64,
+    /// MIP settings of every ADMM MIP solve.
+    pub mip: MipSettings,
+    /// NLP settings of every per-knot solve.
+    pub nlp: NlpSettings,
+}
+
+impl Default for AdmmSettings {
+    fn default() -> Self {
+        AdmmSettings {
+            iterations: 15,
+            rho: 1.3,
+            initial_weight: 1.0,
+            tolerance: 1e-3,
+            mip: MipSettings::default(),
+            nlp: NlpSettings {
+                time_limit: 2.0,
+                max_iterations: 200,
+                tolerance: 1e-6,
+                constraint_tolerance: 1e-8,
+                log: false,
+            },
+        }
+    }
+}
+
+/// Mean and max of a residual over its entries.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, serde::Deserialize)]
+pub struct Stat {
+    /// Mean.
+    pub mean: f64,
+    /// Max.
+    pub max: f64,
+}
+
+impl Stat {
+    fn of(values: &[f64]) -> Stat {
+        if values.is_empty() {
+            return Stat::default();
+        }
+        Stat {
+            mean: values.iter().sum::<f64>() / values.len() as f64,
+            max: values.iter().cloned().fold(0.0, f64::max),
+        }
+    }
+}
+
+/// The paper's residuals r_pB, r_pL, r_RL between the MIP and NLP copies.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, serde::Deserialize)]
+pub struct Residuals {
+    /// r_pB: ‖p_B,MIP − p_B,NLP‖ per box and knot, m.
+    pub box_position: Stat,
+    /// r_pL: ‖p_L,MIP − p_L,NLP‖ per joint point and knot, m.
+    pub joint_position: Stat,
+    /// r_RL: ‖x_MIP − x_NLP‖ of every link axis, where the MIP's copy of the
+    /// axis is (p[j+1] − p[j]) / ℓ_j (the MIP holds no rotation matrices).
+    pub joint_rotation: Stat,
+    /// Consensus residual of forces, scaled by 1/f_max.
+    pub force: Stat,
+}
+
+/// What one ADMM iteration did.
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+pub struct IterationReport {
+    /// Iteration index (0-based).
+    pub iteration: usize,
+    /// Residuals after the NLP step.
+    pub residuals: Residuals,
+    /// MIP solver status.
+    pub mip_status: String,
+    /// MIP objective value.
+    pub mip_objective: f64,
+    /// MIP wall-clock seconds.
+    pub mip_seconds: f64,
+    /// Wall-clock seconds of all per-knot NLPs.
+    pub nlp_seconds: f64,
+    /// Per-knot NLPs that did not converge.
+    pub nlp_failures: usize,
+    /// Consensus weight W of this iteration.
+    pub weight: f64,
+}
+
+/// Result of the ADMM loop.
+#[derive(Debug, Clone)]
+pub struct AdmmOutcome {
+    /// The last MIP solution.
+    pub mip_solution: Vec<f64>,
+    /// Modes and connections of every knot from the last MIP.
+    pub modes: Vec<StepModes>,
+    /// NLP solution of every knot from the last iteration.
+    pub states: Vec<KnotState>,
+    /// Box velocities of every knot from the last MIP `[t][b]`.
+    pub box_velocity: Vec<Vec<[f64; 3]>>,
+    /// Box positions of every knot from the last MIP `[t][b]`.
+    pub mip_box_position: Vec<Vec<[f64; 3]>>,
+    /// The last MIP's values of every knot (box states, points, forces).
+    pub mip_states: Vec<KnotState>,
+    /// Per-iteration report.
+    pub history: Vec<IterationReport>,
+    /// Total MIP seconds.
+    pub mip_seconds: f64,
+    /// Total NLP seconds.
+    pub nlp_seconds: f64,
+    /// Whether the loop stopped on the residual threshold.
+    pub converged: bool,
+}
+
+/// One consensus pair: MIP column, knot, quantity, scale.
+#[derive(Debug, Clone, Copy)]
+struct Entry {
+    mip: Var,
+    t: usize,
+    what: Quantity,
+    k: usize,
+    scale: f64,
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Quantity {
+    BoxPosition(usize),
+    Point(usize, usize),
+    Force(usize, usize, usize),
+    LatchMoment(usize, usize),
+}
+
+fn layout(mip: &MipFormulation, s: &Scenario) -> Vec<Entry> {
+    let v = &mip.vars;
+    let mut out = Vec::new();
+    let fs = 1.0 / s.limits.force_max;
+    let ts = 1.0 / s.limits.latch_moment_max.max(1e-9);
+    for t in 0..mip.horizon {
+        for b in 0..s.boxes.len() {
+            for k in 0..3 {
+                out.push(Entry { mip: v.box_position[b][t][k], t, what: Quantity::BoxPosition(b), k, scale: 1.0 });
+            }
+            for face in 0..BOX_FACES {
+                for l in 0..s.units.count {
+                    for k in 0..3 {
+                        out.push(Entry { mip: v.force[b][face][l][t][k], t, what: Quantity::Force(b, face, l), k, scale: fs });
+                    }
+                }
+                for k in 0..3 {
+                    out.push(Entry { mip: v.latch_moment[b][face][t][k], t, what: Quantity::LatchMoment(b, face), k, scale: ts });
+                }
+            }
+        }
+        for l in 0..s.units.count {
+            for j in 0..FRAMES {
+                for k in 0..3 {
+                    out.push(Entry { mip: v.point[l][t][j][k], t, what: Quantity::Point(l, j), k, scale: 1.0 });
+                }
+            }
+        }
+    }
+    out
+}
+
+fn nlp_value(state: &KnotState, q: Quantity, k: usize) -> f64 {
+    match q {
+        Quantity::BoxPosition(b) => state.box_position[b][k],
+        Quantity::Point(l, j) => state.points[l][j][k],
+        Quantity::Force(b, s, l) => state.forces.get(&(b, s, l)).map_or(0.0, |f| f[k]),
+        Quantity::LatchMoment(b, s) => state.latch_moments.get(&(b, s)).map_or(0.0, |f| f[k]),
+    }
+}
+
+/// The MIP's values of knot t as a warm start for the NLP.
+fn mip_state(mip: &MipFormulation, s: &Scenario, x: &[f64], t: usize) -> KnotState {
+    let v = &mip.vars;
+    let v3 = |a: &[Var; 3]| [x[a[0].index()], x[a[1].index()], x[a[2].index()]];
+    let mut st = KnotState {
+        box_position: (0..s.boxes.len()).map(|b| v3(&v.box_position[b][t])).collect(),
+        box_velocity: (0..s.boxes.len()).map(|b| v3(&v.box_velocity[b][t])).collect(),
+        points: (0..s.units.count)
+            .map(|l| std::array::from_fn(|j| v3(&v.point[l][t][j])))
+            .collect(),
+        ..KnotState::default()
+    };
+    for b in 0..s.boxes.len() {
+        for face in 0..BOX_FACES {
+            for l in 0..s.units.count {
+                st.forces.insert((b, face, l), v3(&v.force[b][face][l][t]));
+            }
+            st.latch_moments.insert((b, face), v3(&v.latch_moment[b][face][t]));
+        }
+    }
+    st.derive_rotations(&s.robot);
+    st
+}
+
+fn residuals(entries: &[Entry], x: &[f64], states: &[KnotState]) -> Residuals {
+    let mut pb = Vec::new();
+    let mut pl = Vec::new();
+    let mut force = Vec::new();
+    let mut acc: std::collections::BTreeMap<(usize, u8, usize, usize, usize), f64> = Default::default();
+    for e in entries {
+        let d = x[e.mip.index()] * e.scale - nlp_value(&states[e.t], e.what, e.k) * e.scale;
+        let key = match e.what {
+            Quantity::BoxPosition(b) => (e.t, 0, b, 0, 0),
+            Quantity::Point(l, j) => (e.t, 1, l, j, 0),
+            Quantity::Force(b, f, l) => (e.t, 2, b, f, l),
+            Quantity::LatchMoment(b, f) => (e.t, 3, b, f, 0),
+        };
+        *acc.entry(key).or_default() += d * d;
+    }
+    for (key, sq) in acc {
+        match key.1 {
+            0 => pb.push(sq.sqrt()),
+            1 => pl.push(sq.sqrt()),
+            _ => force.push(sq.sqrt()),
+        }
+    }
+    Residuals {
+        box_position: Stat::of(&pb),
+        joint_position: Stat::of(&pl),
+        joint_rotation: Stat::default(),
+        force: Stat::of(&force),
+    }
+}
+
+/// r_RL: link-axis residuals between MIP points and NLP axes.
+fn rotation_residuals(mip: &MipFormulation, s: &Scenario, x: &[f64], states: &[KnotState]) -> Stat {
+    let mut out = Vec::new();
+    for (t, st) in states.iter().enumerate() {
+        for l in 0..s.units.count {
+            for k in 0..LINKS {
+                let a = mip.vars.point[l][t][k];
+                let b = mip.vars.point[l][t][k + 1];
+                let len = s.robot.link_lengths[k];
+                let mut sq = 0.0;
+                for c in 0..3 {
+                    let xm = (x[b[c].index()] - x[a[c].index()]) / len;
+                    let d = xm - st.axes[l][k][c];
+                    sq += d * d;
+                }
+                out.push(f64::sqrt(sq));
+            }
+        }
+    }
+    Stat::of(&out)
+}
+
+/// Builds and solves the NLP of knot `t`; returns the state and whether it converged.
+#[allow(clippy::too_many_arguments)]
+fn solve_knot(
+    s: &Scenario,
+    world: &World,
+    t: usize,
+    modes: &StepModes,
+    guess: &KnotState,
+    targets: &[(Quantity, usize, f64, f64)],
+    backend: &dyn NlpBackend,
+    settings: &NlpSettings,
+) -> (KnotState, NlpStatus) {
+    let mut nb = NlpBuilder::new(s, world);
+    let idx = nb.add_knot(t, modes, guess);
+    let kv = nb.knots[idx].clone();
+    for &(q, k, target, weight) in targets {
+        let var = match q {
+            Quantity::BoxPosition(b) => Some(kv.box_position[b][k]),
+            Quantity::Point(l, j) => Some(kv.points[l][j][k]),
+            Quantity::Force(b, f, l) => kv.forces.get(&(b, f, l)).map(|v| v[k]),
+            Quantity::LatchMoment(b, f) => kv.latch_moments.get(&(b, f)).map(|v| v[k]),
+        };
+        if let Some(v) = var {
+            nb.track(v, target, weight);
+        }
+    }
+    nb.add_proximal();
+    let compiled = CompiledNlp::new(&nb.model);
+    let sol = backend.solve(&compiled, settings);
+    let v = nb.model.violations(&sol.x, crate::formulation::Family::ALL.len(), crate::formulation::Family::Bounds.index());
+    let worst = v.iter().cloned().fold(0.0, f64::max);
+    if std::env::var("LIMMS_DEBUG").is_ok() {
+        eprintln!("knot {t}: {:?} it {} {:.2}s n={} m={} viol {:?} modes {:?} {:?} wall {:?} box {:?}", sol.status, sol.iterations, sol.seconds, compiled.num_variables(), compiled.num_constraints(), v.iter().map(|x| format!("{x:.1e}")).collect::<Vec<_>>(), modes.unit_modes, modes.box_modes, modes.wall, modes.box_anchor);
+    }
+    // A point that satisfies every constraint is usable whatever the status
+    // (ripopt reports tiny-step stops on converged points).
+    let status = if worst <= 1e-6 { NlpStatus::Acceptable.max_with(sol.status) } else { sol.status };
+    (kv.read(&sol.x), status)
+}
+
+/// Runs ADMM. `stop` is polled between solver calls (Ctrl-C); when it is set the
+/// loop ends after the current call with what it has.
+pub fn run(
+    s: &Scenario,
+    world: &World,
+    mip: &mut MipFormulation,
+    mip_backend: &dyn MipBackend,
+    nlp_backend: &dyn NlpBackend,
+    settings: &AdmmSettings,
+    stop: &std::sync::atomic::AtomicBool,
+    progress: &mut dyn FnMut(&IterationReport),
+) -> Result<AdmmOutcome> {
+    let entries = layout(mip, s);
+    // Consensus aux columns e_i ≥ |scale·x_i − c_i| and their two rows each.
+    let mut aux = Vec::with_capacity(entries.len());
+    for e in &entries {
+        let a = mip.model.continuous(0.0, f64::INFINITY);
+        let row = mip.model.rows.len();
+        mip.model.range(Expr::from(a) - e.scale * e.mip, 0.0, f64::INFINITY);
+        mip.model.range(Expr::from(a) + e.scale * e.mip, 0.0, f64::INFINITY);
+        aux.push((a, row));
+    }
+    let base_objective: Vec<f64> = mip.model.columns.iter().map(|c| c.objective).collect();
+    let mut dual = vec![0.0; entries.len()];
+    let mut nlp_scaled = vec![0.0; entries.len()];
+    let mut weight = 0.0;
+    let mut history = Vec::new();
+    let mut start: Option<Vec<f64>> = None;
+    let mut states: Vec<KnotState> = Vec::new();
+    let mut last_x: Vec<f64> = Vec::new();
+    let mut modes: Vec<StepModes> = Vec::new();
+    let (mut mip_total, mut nlp_total) = (0.0, 0.0);
+    let mut converged = false;
+    for it in 0..settings.iterations.max(1) {
+        // MIP step: minimise f_obj + W·|var1 − var2 + w|₁.
+        for i in 0..entries.len() {
+            let c = nlp_scaled[i] - dual[i];
+            let (a, row) = aux[i];
+            mip.model.rows[row].lower = -c;
+            mip.model.rows[row + 1].lower = c;
+            mip.model.columns[a.index()].objective = base_objective[a.index()] + weight;
+        }
+        if let Some(x) = start.as_mut() {
+            for (i, e) in entries.iter().enumerate() {
+                let c = nlp_scaled[i] - dual[i];
+                x[aux[i].0.index()] = (e.scale * x[e.mip.index()] - c).abs();
+            }
+        }
+        let sol = mip_backend.solve(&mip.model, start.as_deref(), &settings.mip);
+        mip_total += sol.seconds;
+        let Some(x) = sol.values.clone() else {
+            if it == 0 {
+                return Err(match sol.status {
+                    crate::solve::MipStatus::Infeasible => Error::Infeasible(crate::error::Infeasibility {
+                        family: "mode plan".into(),
+                        detail: format!(
+                            "the MIP ({} columns, {} binary, {} rows) has no feasible assignment of modes, connections and regions; {} reports {}",
+                            mip.model.columns.len(),
+                            mip.model.integer_count(),
+                            mip.model.rows.len(),
+                            mip_backend.name(),
+                            sol.status
+                        ),
+                    }),
+                    st => Error::Solver {
+                        solver: mip_backend.name().into(),
+                        stage: format!("ADMM iteration {it} MIP"),
+                        status: st.to_string(),
+                    },
+                });
+            }
+            return Err(Error::Solver {
+                solver: mip_backend.name().into(),
+                stage: format!("ADMM iteration {it} MIP"),
+                status: sol.status.to_string(),
+            });
+        };
+        modes = (0..mip.horizon).map(|t| mip.step_modes(&x, t)).collect();
+        // NLP step: per knot, in parallel.
+        let clock = std::time::Instant::now();
+        let guesses: Vec<KnotState> = (0..mip.horizon)
+            .map(|t| {
+                if states.len() == mip.horizon {
+                    let mut g = states[t].clone();
+                    g.forces = mip_state(mip, s, &x, t).forces;
+                    g
+                } else {
+                    mip_state(mip, s, &x, t)
+                }
+            })
+            .collect();
+        let w_nlp = weight.max(settings.initial_weight);
+        let mut targets: Vec<Vec<(Quantity, usize, f64, f64)>> = vec![Vec::new(); mip.horizon];
+        for (i, e) in entries.iter().enumerate() {
+            let target = (e.scale * x[e.mip.index()] + dual[i]) / e.scale;
+            targets[e.t].push((e.what, e.k, target, w_nlp * e.scale * e.scale));
+        }
+        let results: Vec<(KnotState, NlpStatus)> = (0..mip.horizon)
+            .into_par_iter()
+            .map(|t| solve_knot(s, world, t, &modes[t], &guesses[t], &targets[t], nlp_backend, &settings.nlp))
+            .collect();
+        let nlp_seconds = clock.elapsed().as_secs_f64();
+        nlp_total += nlp_seconds;
+        let failures = results.iter().filter(|r| !r.1.converged()).count();
+        states = results.into_iter().map(|r| r.0).collect();
+        for (i, e) in entries.iter().enumerate() {
+            nlp_scaled[i] = e.scale * nlp_value(&states[e.t], e.what, e.k);
+        }
+        if std::env::var("LIMMS_DEBUG").is_ok() {
+            for t in 0..mip.horizon {
+                let mut worst = (0.0f64, String::new());
+                for (i, e) in entries.iter().enumerate().filter(|(_, e)| e.t == t) {
+                    let d = (e.scale * x[e.mip.index()] - nlp_scaled[i]).abs();
+                    if d > worst.0 {
+                        worst = (d, format!("{:?}[{}]", e.what, e.k));
+                    }
+                }
+                eprintln!("  residual knot {t}: {:.3} at {}", worst.0, worst.1);
+            }
+        }
+        let mut res = residuals(&entries, &x, &states);
+        res.joint_rotation = rotation_residuals(mip, s, &x, &states);
+        let report = IterationReport {
+            iteration: it,
+            residuals: res,
+            mip_status: sol.status.to_string(),
+            mip_objective: sol.objective,
+            mip_seconds: sol.seconds,
+            nlp_seconds,
+            nlp_failures: failures,
+            weight,
+        };
+        progress(&report);
+        history.push(report);
+        // Dual update and weight schedule.
+        for (i, e) in entries.iter().enumerate() {
+            dual[i] += e.scale * x[e.mip.index()] - nlp_scaled[i];
+        }
+        if it == 0 {
+            weight = settings.initial_weight;
+        } else {
+            weight *= settings.rho;
+            dual.iter_mut().for_each(|w| *w /= settings.rho);
+        }
+        last_x = x.clone();
+        start = Some(x);
+        if res.box_position.mean < settings.tolerance && res.joint_position.mean < settings.tolerance {
+            converged = true;
+            break;
+        }
+        if stop.load(std::sync::atomic::Ordering::SeqCst) {
+            break;
+        }
+    }
+    let v = &mip.vars;
+    let v3 = |a: &[Var; 3]| [last_x[a[0].index()], last_x[a[1].index()], last_x[a[2].index()]];
+    let box_velocity = (0..mip.horizon)
+        .map(|t| (0..s.boxes.len()).map(|b| v3(&v.box_velocity[b][t])).collect())
+        .collect();
+    let mip_box_position = (0..mip.horizon)
+        .map(|t| (0..s.boxes.len()).map(|b| v3(&v.box_position[b][t])).collect())
+        .collect();
+    let mip_states = (0..mip.horizon).map(|t| mip_state(mip, s, &last_x, t)).collect();
+    Ok(AdmmOutcome {
+        mip_states,
+        mip_solution: last_x,
+        modes,
+        states,
+        box_velocity,
+        mip_box_position,
+        history,
+        mip_seconds: mip_total,
+        nlp_seconds: nlp_total,
+        converged,
+    })
+}

@@ -1,0 +1,283 @@
+//! `logic`: the paper's logic rules 1–12 with DESIGN.md's readings, read off
+//! the listed modes and connections, plus the continuity (minimum dwell) of
+//! every connection. Every broken rule counts 1.
+
+use std::collections::BTreeMap;
+
+use super::{box_mode_name, mode_name, Acc, Ctx};
+use crate::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
+use crate::model::{End, BOX_FACES, FACE_NAMES};
+use crate::output::plan::{Connection, UnitState};
+
+/// A unit end latched to a box face: (unit, end, contact kind).
+type Holder = (usize, EndName, ContactKind);
+
+fn end_name(e: EndName) -> &'static str {
+    End::from(e).name()
+}
+
+fn describe(t: &Target) -> String {
+    match *t {
+        Target::WallAnchor { anchor } => format!("wall anchor {anchor}"),
+        Target::BoxAnchor { box_index, face, contact } => format!(
+            "box {box_index} face {} ({})",
+            FACE_NAMES.get(face).copied().unwrap_or("?"),
+            match contact {
+                ContactKind::Arm => "arm",
+                ContactKind::Leg => "leg",
+            }
+        ),
+        Target::Unit { unit, end } => format!("unit {unit} {}", end_name(end)),
+    }
+}
+
+fn is_arm_family(m: UnitMode) -> bool {
+    matches!(m, UnitMode::Arm | UnitMode::AddArm)
+}
+
+fn is_leg_family(m: UnitMode) -> bool {
+    matches!(m, UnitMode::Leg | UnitMode::AddLeg)
+}
+
+/// The unit-unit neighbours of `l` (other unit index) at one knot.
+fn unit_links(u: &UnitState) -> impl Iterator<Item = (EndName, usize, EndName)> + '_ {
+    u.connections.iter().filter_map(|c| match c.to {
+        Target::Unit { unit, end } => Some((c.end, unit, end)),
+        _ => None,
+    })
+}
+
+pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
+    let s = ctx.s;
+    for (t, step) in ctx.steps().iter().enumerate() {
+        let units = &step.units;
+        let boxes = &step.boxes;
+        let mode_of = |l: usize| units.get(l).map(|u| u.mode);
+        // Holders of every box face and wall anchor.
+        let mut face_holders: BTreeMap<(usize, usize), Vec<Holder>> = BTreeMap::new();
+        let mut anchor_holders: BTreeMap<usize, Vec<(usize, EndName)>> = BTreeMap::new();
+        for (l, u) in units.iter().enumerate() {
+            let at = |what: String| format!("knot {t}, unit {l} ({}): {what}", mode_name(u.mode));
+            for e in [EndName::Base, EndName::Tip] {
+                let n = u.connections.iter().filter(|c| c.end == e).count();
+                acc.rule(n > 1, || at(format!("{} end holds {n} connections", end_name(e))));
+            }
+            let walls = u.connections.iter().filter(|c| matches!(c.to, Target::WallAnchor { .. })).count();
+            let box_conns: Vec<&Connection> =
+                u.connections.iter().filter(|c| matches!(c.to, Target::BoxAnchor { .. })).collect();
+            let legs = box_conns
+                .iter()
+                .filter(|c| matches!(c.to, Target::BoxAnchor { contact: ContactKind::Leg, .. }))
+                .count();
+            acc.rule(box_conns.len() > 1, || at(format!("holds {} box anchors (at most 1)", box_conns.len())));
+            match u.mode {
+                UnitMode::Free => acc.rule(!u.connections.is_empty(), || {
+                    at(format!("a free unit has {} connections (none allowed)", u.connections.len()))
+                }),
+                UnitMode::Arm => acc.rule(walls != 1, || {
+                    at(format!("an arm has {walls} wall-anchor connections (exactly 1)"))
+                }),
+                UnitMode::Leg => acc.rule(legs != 1, || {
+                    at(format!("a leg has {legs} leg connections to a box (exactly 1)"))
+                }),
+                UnitMode::AddArm | UnitMode::AddLeg => {}
+            }
+            for c in &u.connections {
+                let conn = || format!("{} end → {}", end_name(c.end), describe(&c.to));
+                match c.to {
+                    Target::WallAnchor { anchor } => {
+                        anchor_holders.entry(anchor).or_default().push((l, c.end));
+                        acc.rule(u.mode != UnitMode::Arm, || at(format!("{}: only an arm latches to a wall anchor", conn())));
+                    }
+                    Target::BoxAnchor { box_index, face, contact } => {
+                        face_holders.entry((box_index, face)).or_default().push((l, c.end, contact));
+                        let bm = boxes.get(box_index).map(|b| b.mode);
+                        match contact {
+                            ContactKind::Leg => {
+                                acc.rule(bm.is_some() && bm != Some(BoxMode::QuadrupedBody), || {
+                                    at(format!(
+                                        "{}: a leg connection needs a quadruped_body box (box is {})",
+                                        conn(),
+                                        bm.map(box_mode_name).unwrap_or("?")
+                                    ))
+                                });
+                                acc.rule(u.mode != UnitMode::Leg, || at(format!("{}: a leg connection needs a unit in leg mode", conn())));
+                            }
+                            ContactKind::Arm => {
+                                acc.rule(bm.is_some() && bm != Some(BoxMode::Manipulated), || {
+                                    at(format!(
+                                        "{}: an arm connection needs a manipulated box (box is {})",
+                                        conn(),
+                                        bm.map(box_mode_name).unwrap_or("?")
+                                    ))
+                                });
+                                acc.rule(!is_arm_family(u.mode), || {
+                                    at(format!("{}: an arm connection needs a unit in arm or add_arm mode", conn()))
+                                });
+                            }
+                        }
+                    }
+                    Target::Unit { unit: m, end: f } => {
+                        acc.rule(m == l, || at(format!("{}: latched to itself", conn())));
+                        if m == l {
+                            continue;
+                        }
+                        if let Some(other) = units.get(m) {
+                            let back = other.connections.iter().any(|k| {
+                                k.end == f && k.to == Target::Unit { unit: l, end: c.end }
+                            });
+                            acc.rule(!back, || {
+                                at(format!("{}: unit {m} does not list the connection back", conn()))
+                            });
+                            let (a, b) = (u.mode, other.mode);
+                            let ok = (is_arm_family(a)
+                                && is_arm_family(b)
+                                && (a == UnitMode::AddArm || b == UnitMode::AddArm))
+                                || (is_leg_family(a)
+                                    && is_leg_family(b)
+                                    && (a == UnitMode::AddLeg || b == UnitMode::AddLeg));
+                            acc.rule(!ok, || {
+                                at(format!(
+                                    "{}: a unit-unit connection chains add_arm to arm/add_arm or add_leg to leg/add_leg, not {} to {}",
+                                    conn(),
+                                    mode_name(a),
+                                    mode_name(b)
+                                ))
+                            });
+                        }
+                    }
+                }
+            }
+        }
+        for (&(b, face), holders) in &face_holders {
+            acc.rule(holders.len() > 1, || {
+                format!(
+                    "knot {t}: box {b} face {} held by {} unit ends (at most 1)",
+                    FACE_NAMES.get(face).copied().unwrap_or("?"),
+                    holders.len()
+                )
+            });
+        }
+        for (&w, holders) in &anchor_holders {
+            acc.rule(holders.len() > 1, || {
+                format!("knot {t}: wall anchor {w} held by {} unit ends (at most 1)", holders.len())
+            });
+        }
+        for (b, bs) in boxes.iter().enumerate() {
+            let on_box: Vec<(usize, ContactKind)> = face_holders
+                .iter()
+                .filter(|((bb, _), _)| *bb == b)
+                .flat_map(|((_, f), h)| h.iter().map(move |&(_, _, k)| (*f, k)))
+                .collect();
+            let at = |what: String| format!("knot {t}, box {b} ({}): {what}", box_mode_name(bs.mode));
+            match bs.mode {
+                BoxMode::Stable | BoxMode::Free => acc.rule(!on_box.is_empty(), || {
+                    at(format!("{} unit ends latched (none allowed)", on_box.len()))
+                }),
+                BoxMode::Manipulated => acc.rule(!on_box.iter().any(|&(_, k)| k == ContactKind::Arm), || {
+                    at("no arm holds it".into())
+                }),
+                BoxMode::QuadrupedBody => {
+                    for face in 0..BOX_FACES {
+                        let leg = on_box.iter().any(|&(f, k)| f == face && k == ContactKind::Leg);
+                        acc.rule(!leg, || at(format!("face {} holds no leg (all 4 must)", FACE_NAMES[face])));
+                    }
+                }
+            }
+        }
+        // Chains: every component of add-units must hang from exactly one root.
+        for (family, root, add) in [
+            ("arm", UnitMode::Arm, UnitMode::AddArm),
+            ("leg", UnitMode::Leg, UnitMode::AddLeg),
+        ] {
+            let member = |l: usize| mode_of(l).is_some_and(|m| m == root || m == add);
+            let neighbours = |l: usize| -> Vec<usize> {
+                units
+                    .get(l)
+                    .map(|u| unit_links(u).map(|(_, m, _)| m).filter(|&m| m != l && member(m)).collect())
+                    .unwrap_or_default()
+            };
+            let mut seen = vec![false; units.len()];
+            for start in 0..units.len() {
+                if seen[start] || mode_of(start) != Some(add) {
+                    continue;
+                }
+                // Component of `start` among units of this family.
+                let mut comp = vec![start];
+                seen[start] = true;
+                let mut i = 0;
+                while i < comp.len() {
+                    for m in neighbours(comp[i]) {
+                        if m < seen.len() && !seen[m] {
+                            seen[m] = true;
+                            comp.push(m);
+                        }
+                    }
+                    i += 1;
+                }
+                comp.sort_unstable();
+                let roots: Vec<usize> = comp.iter().copied().filter(|&l| mode_of(l) == Some(root)).collect();
+                acc.rule(roots.len() != 1, || {
+                    format!(
+                        "knot {t}: {family} chain of units {comp:?} has {} units in {} mode at its root (exactly 1)",
+                        roots.len(),
+                        mode_name(root)
+                    )
+                });
+                if family == "arm" && roots.len() == 1 {
+                    // Rule 11: a unit with a follower attached holds no box.
+                    let mut depth = BTreeMap::new();
+                    depth.insert(roots[0], 0usize);
+                    let mut queue = vec![roots[0]];
+                    let mut q = 0;
+                    while q < queue.len() {
+                        let l = queue[q];
+                        q += 1;
+                        for m in neighbours(l) {
+                            if !depth.contains_key(&m) {
+                                depth.insert(m, depth[&l] + 1);
+                                queue.push(m);
+                            }
+                        }
+                    }
+                    for &l in &comp {
+                        let Some(&dl) = depth.get(&l) else { continue };
+                        let has_follower = neighbours(l).iter().any(|m| depth.get(m) == Some(&(dl + 1)));
+                        let holds_box = units[l].connections.iter().any(|c| matches!(c.to, Target::BoxAnchor { .. }));
+                        acc.rule(has_follower && holds_box, || {
+                            format!("knot {t}, unit {l}: has an add_arm attached and holds a box (rule 11)")
+                        });
+                    }
+                }
+            }
+        }
+    }
+    // Continuity: a connection made at knot t is kept for n knots.
+    let n = s.limits.continuity.max(1);
+    let steps = ctx.steps();
+    for (t, step) in steps.iter().enumerate() {
+        for (l, u) in step.units.iter().enumerate() {
+            for c in &u.connections {
+                let present = |k: usize| {
+                    steps
+                        .get(k)
+                        .and_then(|st| st.units.get(l))
+                        .is_some_and(|uu| uu.connections.contains(c))
+                };
+                if t > 0 && present(t - 1) {
+                    continue;
+                }
+                let until = t.saturating_add(n).min(steps.len());
+                if let Some(k) = (t + 1..until).find(|&k| !present(k)) {
+                    acc.add(1.0, || {
+                        format!(
+                            "knot {k}, unit {l}: {} end → {} made at knot {t} is gone before {n} knots (continuity)",
+                            end_name(c.end),
+                            describe(&c.to)
+                        )
+                    });
+                }
+            }
+        }
+    }
+}

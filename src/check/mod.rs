@@ -1,0 +1,243 @@
+//! Independent checker: verifies a plan from plan.json alone.
+//!
+//! Every constraint family is recomputed from the plan's own numbers and its
+//! embedded scenario, with nothing shared with the formulations (no MIP/NLP
+//! code), so a formulation bug cannot hide behind its own check. Families, in
+//! report order (see docs/plan-format.md for the exact equations):
+//! `structure`, `logic`, `initial`, `kinematics`, `latching`, `regions`,
+//! `collision`, `forces`, `moments`, `dynamics`, `speed`, `goal`.
+//!
+//! The checker never panics: a malformed plan (wrong counts, NaN, dangling
+//! indices) is reported as an infinite violation of `structure`, and the other
+//! families skip what they cannot read.
+
+mod geometry;
+mod logic;
+mod physics;
+mod separation;
+mod structure;
+mod v3;
+
+pub use separation::overlap_depth;
+
+use crate::formulation::{BoxMode, UnitMode};
+use crate::model::{Polytope, BOX_FACES, FRAMES, LINKS};
+use crate::output::plan::{BoxState, CheckReport, FamilyCheck, Frame, Plan, Step, UnitState};
+use crate::scenario::{RegionKind, Scenario};
+
+/// Names of the families, in report order.
+pub const FAMILIES: [&str; 12] = [
+    "structure",
+    "logic",
+    "initial",
+    "kinematics",
+    "latching",
+    "regions",
+    "collision",
+    "forces",
+    "moments",
+    "dynamics",
+    "speed",
+    "goal",
+];
+
+/// Verifies a plan from its own data against its embedded scenario.
+pub fn check_plan(plan: &Plan, tolerance: f64) -> CheckReport {
+    let ctx = Ctx::new(plan);
+    let mut families: Vec<FamilyCheck> = Vec::with_capacity(FAMILIES.len());
+    let run = |name: &'static str, counted: bool, f: &dyn Fn(&Ctx, &mut Acc)| {
+        let mut acc = Acc::new(name, counted);
+        // The checker must never take the caller down: a bug here is reported
+        // as an infinite violation of the family rather than a panic.
+        let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(&ctx, &mut acc)));
+        if outcome.is_err() {
+            acc.add(f64::INFINITY, || format!("internal error of the `{name}` check (please report)"));
+        }
+        acc.finish(tolerance)
+    };
+    families.push(run("structure", true, &structure::structure));
+    families.push(run("logic", true, &logic::logic));
+    families.push(run("initial", false, &geometry::initial));
+    families.push(run("kinematics", false, &geometry::kinematics));
+    families.push(run("latching", false, &geometry::latching));
+    families.push(run("regions", false, &geometry::regions));
+    families.push(run("collision", false, &geometry::collision));
+    families.push(run("forces", false, &physics::forces));
+    families.push(run("moments", false, &physics::moments));
+    families.push(run("dynamics", false, &physics::dynamics));
+    families.push(run("speed", false, &geometry::speed));
+    families.push(run("goal", false, &geometry::goal));
+    let max_violation = families
+        .iter()
+        .map(|f| f.max_violation)
+        .fold(0.0, f64::max);
+    CheckReport {
+        passed: families.iter().all(|f| f.passed),
+        max_violation,
+        tolerance,
+        families,
+    }
+}
+
+/// Accumulates the largest violation of one family and where it occurs.
+pub(crate) struct Acc {
+    name: &'static str,
+    counted: bool,
+    max: f64,
+    worst: String,
+    count: usize,
+}
+
+impl Acc {
+    fn new(name: &'static str, counted: bool) -> Acc {
+        Acc { name, counted, max: 0.0, worst: String::new(), count: 0 }
+    }
+
+    /// Records a violation `v` (≤ 0 when the constraint holds; NaN counts as ∞).
+    /// `at` describes the location; it is only evaluated for a new worst.
+    pub(crate) fn add(&mut self, v: f64, at: impl FnOnce() -> String) {
+        let v = if v.is_nan() { f64::INFINITY } else { v };
+        if v > 0.0 {
+            self.count += 1;
+        }
+        if v > self.max {
+            self.max = v;
+            self.worst = at();
+        }
+    }
+
+    /// A broken discrete rule (violation 1).
+    pub(crate) fn rule(&mut self, broken: bool, at: impl FnOnce() -> String) {
+        if broken {
+            self.add(1.0, at);
+        }
+    }
+
+    fn finish(self, tolerance: f64) -> FamilyCheck {
+        let mut worst = if self.max > 0.0 { self.worst } else { "none".to_string() };
+        if self.counted && self.count > 1 {
+            worst.push_str(&format!(" (and {} more)", self.count - 1));
+        }
+        FamilyCheck {
+            family: self.name.to_string(),
+            max_violation: self.max,
+            worst,
+            passed: self.max <= tolerance,
+        }
+    }
+}
+
+/// The plan plus the geometry derived from its embedded scenario, with
+/// accessors that return `None` instead of indexing out of range.
+pub(crate) struct Ctx<'a> {
+    pub plan: &'a Plan,
+    pub s: &'a Scenario,
+    /// Environment regions (None where the shape is unusable).
+    pub regions: Vec<Option<Polytope>>,
+    /// Floor height of each ground region.
+    pub floors: Vec<Option<f64>>,
+    /// Goal polytope of each box.
+    pub goals: Vec<Option<Polytope>>,
+    /// Start region of the units.
+    pub start: Option<Polytope>,
+}
+
+impl<'a> Ctx<'a> {
+    fn new(plan: &'a Plan) -> Ctx<'a> {
+        let s = &plan.scenario;
+        let regions: Vec<Option<Polytope>> =
+            s.regions.iter().map(|r| Polytope::from_shape(&r.shape).ok()).collect();
+        let floors = s
+            .regions
+            .iter()
+            .zip(&regions)
+            .map(|(r, p)| match (r.kind, p) {
+                (RegionKind::Ground, Some(p)) => p.floor(),
+                _ => None,
+            })
+            .collect();
+        let goals = s.boxes.iter().map(|b| Polytope::from_shape(&b.goal.shape).ok()).collect();
+        let start = Polytope::from_shape(&s.units.start_region).ok();
+        Ctx { plan, s, regions, floors, goals, start }
+    }
+
+    pub fn steps(&self) -> &'a [Step] {
+        &self.plan.steps
+    }
+
+    pub fn unit(&self, t: usize, l: usize) -> Option<&'a UnitState> {
+        self.plan.steps.get(t)?.units.get(l)
+    }
+
+    /// The 8 frames of unit `l` at knot `t` (None if the count is wrong).
+    pub fn frames(&self, t: usize, l: usize) -> Option<&'a [Frame]> {
+        let u = self.unit(t, l)?;
+        (u.frames.len() == FRAMES).then_some(&u.frames[..])
+    }
+
+    pub fn box_state(&self, t: usize, b: usize) -> Option<&'a BoxState> {
+        self.plan.steps.get(t)?.boxes.get(b)
+    }
+
+    /// Expected Δt of step t from the scenario (None past the last step).
+    pub fn scenario_dt(&self, t: usize) -> Option<f64> {
+        if t + 1 >= self.s.horizon {
+            return None;
+        }
+        match &self.s.dt {
+            crate::scenario::StepDurations::Uniform(d) => Some(*d),
+            crate::scenario::StepDurations::PerStep(v) => v.get(t).copied(),
+        }
+    }
+
+    /// Δt used between knots t and t+1: the scenario's, else the plan's own.
+    pub fn dt(&self, t: usize) -> f64 {
+        self.scenario_dt(t)
+            .or_else(|| self.plan.steps.get(t).and_then(|s| s.dt))
+            .unwrap_or(f64::NAN)
+    }
+
+    /// Link length j (None when the robot has the wrong link count).
+    pub fn link(&self, j: usize) -> Option<f64> {
+        let l = &self.s.robot.link_lengths;
+        (l.len() == LINKS).then(|| l[j])
+    }
+
+    pub fn box_count(&self) -> usize {
+        self.s.boxes.len()
+    }
+
+    pub fn unit_count(&self) -> usize {
+        self.s.units.count
+    }
+
+    /// Whether a face index is one of the four side faces.
+    pub fn face_ok(face: usize) -> bool {
+        face < BOX_FACES
+    }
+
+    pub fn mode(&self, t: usize, l: usize) -> Option<UnitMode> {
+        self.unit(t, l).map(|u| u.mode)
+    }
+}
+
+/// snake_case name of a unit mode (as in plan.json).
+pub(crate) fn mode_name(m: UnitMode) -> &'static str {
+    match m {
+        UnitMode::Free => "free",
+        UnitMode::Arm => "arm",
+        UnitMode::AddArm => "add_arm",
+        UnitMode::Leg => "leg",
+        UnitMode::AddLeg => "add_leg",
+    }
+}
+
+/// snake_case name of a box mode (as in plan.json).
+pub(crate) fn box_mode_name(m: BoxMode) -> &'static str {
+    match m {
+        BoxMode::Stable => "stable",
+        BoxMode::Free => "free",
+        BoxMode::Manipulated => "manipulated",
+        BoxMode::QuadrupedBody => "quadruped_body",
+    }
+}

@@ -1,0 +1,197 @@
+//! Physical families: `forces` (bounds, latch moments, friction cones),
+//! `moments` (rotational balance of every loaded box) and `dynamics` (the
+//! trapezoidal integration of every box).
+
+use std::collections::BTreeSet;
+
+use super::v3::{add, cross, dist, g, gv, norm, scale, sub, V3};
+use super::{Acc, Ctx};
+use crate::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
+use crate::model::{face_offset, End, FACE_NAMES};
+use crate::output::plan::{ContactForce, UnitState};
+
+/// The end of `units[l]` latched to the anchor a force entry names.
+fn box_end(units: &[UnitState], f: &ContactForce) -> Option<End> {
+    let want = Target::BoxAnchor { box_index: f.box_index, face: f.face, contact: f.kind };
+    let u = units.get(f.unit)?;
+    u.connections.iter().find(|c| c.to == want).map(|c| End::from(c.end))
+}
+
+/// The foot of a leg: its non-box end, or, through add_leg units chained there,
+/// the free end of the last one.
+pub(crate) fn foot(units: &[UnitState], leg: usize, on_box: End) -> (usize, End) {
+    let mut cur = (leg, on_box.other());
+    let mut visited = vec![leg];
+    loop {
+        let Some(u) = units.get(cur.0) else { break };
+        let next = u.connections.iter().find_map(|c| match c.to {
+            Target::Unit { unit, end } if End::from(c.end) == cur.1 => Some((unit, End::from(end))),
+            _ => None,
+        });
+        match next {
+            Some((m, e)) if !visited.contains(&m) && units.get(m).is_some_and(|x| x.mode == UnitMode::AddLeg) => {
+                visited.push(m);
+                cur = (m, e.other());
+            }
+            _ => break,
+        }
+    }
+    cur
+}
+
+fn indices_ok(ctx: &Ctx, f: &ContactForce) -> bool {
+    f.box_index < ctx.box_count() && Ctx::face_ok(f.face) && f.unit < ctx.unit_count()
+}
+
+fn kind_name(k: ContactKind) -> &'static str {
+    match k {
+        ContactKind::Arm => "arm",
+        ContactKind::Leg => "leg",
+    }
+}
+
+pub(crate) fn forces(ctx: &Ctx, acc: &mut Acc) {
+    let lim = &ctx.s.limits;
+    for (t, step) in ctx.steps().iter().enumerate() {
+        let mut seen = BTreeSet::new();
+        for (k, f) in step.forces.iter().enumerate() {
+            if !indices_ok(ctx, f) {
+                continue; // reported by `structure`
+            }
+            let at = |what: String| {
+                format!(
+                    "knot {t}, force {k} ({} of unit {} on box {} face {}): {what}",
+                    kind_name(f.kind),
+                    f.unit,
+                    f.box_index,
+                    FACE_NAMES[f.face]
+                )
+            };
+            acc.rule_inf(!seen.insert((f.box_index, f.face)), || at("a second force entry for this face".into()));
+            let end = box_end(&step.units, f);
+            acc.rule_inf(end.is_none(), || at("no matching box_anchor connection of that unit".into()));
+            let n = norm(f.force);
+            acc.add(n - lim.force_max, || at(format!("‖f‖ = {} N > f_max {} N", g(n), g(lim.force_max))));
+            match (f.kind, f.latch_moment) {
+                (ContactKind::Arm, None) => acc.add(f64::INFINITY, || at("latch_moment missing".into())),
+                (ContactKind::Arm, Some(tau)) => {
+                    let n = norm(tau);
+                    acc.add(n - lim.latch_moment_max, || {
+                        at(format!("‖τ‖ = {} N·m > τ_max {} N·m", g(n), g(lim.latch_moment_max)))
+                    });
+                }
+                (ContactKind::Leg, tau) => {
+                    let n = tau.map_or(0.0, norm);
+                    acc.add(n, || at(format!("a leg transmits no latch moment, τ = {}", gv(tau.unwrap_or([0.0; 3])))));
+                    if let Some(e) = end {
+                        let (fu, fe) = foot(&step.units, f.unit, e);
+                        let standing = step
+                            .units
+                            .get(fu)
+                            .is_some_and(|u| u.ground_contact.contains(&EndName::from(fe)));
+                        let fv = f.force;
+                        if standing {
+                            let tangential = (fv[0] * fv[0] + fv[1] * fv[1]).sqrt();
+                            let v = (-fv[2]).max(tangential - lim.friction * fv[2]);
+                            acc.add(v, || {
+                                at(format!(
+                                    "foot (unit {fu} {} end) outside the friction cone: f = {} N, μ = {}",
+                                    fe.name(),
+                                    gv(fv),
+                                    g(lim.friction)
+                                ))
+                            });
+                        } else {
+                            acc.add(norm(fv), || {
+                                at(format!(
+                                    "foot (unit {fu} {} end) is not on the ground but the leg pushes f = {} N",
+                                    fe.name(),
+                                    gv(fv)
+                                ))
+                            });
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+pub(crate) fn moments(ctx: &Ctx, acc: &mut Acc) {
+    let s = ctx.s;
+    for (t, step) in ctx.steps().iter().enumerate() {
+        for (b, (bs, spec)) in step.boxes.iter().zip(&s.boxes).enumerate() {
+            let mut any = false;
+            let mut m: V3 = [0.0; 3];
+            for f in step.forces.iter().filter(|f| f.box_index == b && indices_ok(ctx, f)) {
+                any = true;
+                match f.kind {
+                    ContactKind::Arm => {
+                        let o = face_offset(spec.size, f.face);
+                        m = add(m, add(cross(o, f.force), f.latch_moment.unwrap_or([0.0; 3])));
+                    }
+                    ContactKind::Leg => {
+                        let Some(e) = box_end(&step.units, f) else { continue };
+                        let (fu, fe) = foot(&step.units, f.unit, e);
+                        let Some(fr) = ctx.frames(t, fu) else { continue };
+                        let arm = sub(fr[fe.frame()].position, bs.position);
+                        m = add(m, cross(arm, f.force));
+                    }
+                }
+            }
+            if any {
+                let n = norm(m);
+                acc.add(n, || format!("knot {t}, box {b}: net moment {} N·m (must be 0)", gv(m)));
+            }
+        }
+    }
+}
+
+pub(crate) fn dynamics(ctx: &Ctx, acc: &mut Acc) {
+    let s = ctx.s;
+    let gz = s.limits.gravity;
+    let steps = ctx.steps();
+    for (b, spec) in s.boxes.iter().enumerate() {
+        for t in 0..steps.len() {
+            let Some(now) = ctx.box_state(t, b) else { continue };
+            if now.mode == BoxMode::Stable {
+                let n = norm(now.velocity);
+                acc.add(n, || format!("knot {t}, box {b}: stable with velocity {} m/s", gv(now.velocity)));
+            }
+            let Some(next) = ctx.box_state(t + 1, b) else { continue };
+            let dt = ctx.dt(t);
+            let total = steps[t]
+                .forces
+                .iter()
+                .filter(|f| f.box_index == b)
+                .fold([0.0; 3], |acc, f| add(acc, f.force));
+            let mut a = scale(total, 1.0 / spec.mass);
+            if now.mode != BoxMode::Stable {
+                a[2] -= gz;
+            }
+            let v_minus = add(now.velocity, scale(a, dt));
+            let p_expect = add(now.position, scale(add(now.velocity, v_minus), 0.5 * dt));
+            let e = dist(next.position, p_expect);
+            acc.add(e, || {
+                format!(
+                    "knots {t}→{}, box {b}: position {} vs {} from p + ½(v + v⁻)Δt ({} m off)",
+                    t + 1,
+                    gv(next.position),
+                    gv(p_expect),
+                    g(e)
+                )
+            });
+            let v_expect = if next.mode == BoxMode::Stable { [0.0; 3] } else { v_minus };
+            let e = dist(next.velocity, v_expect);
+            acc.add(e, || {
+                format!(
+                    "knots {t}→{}, box {b}: velocity {} vs {} m/s{}",
+                    t + 1,
+                    gv(next.velocity),
+                    gv(v_expect),
+                    if next.mode == BoxMode::Stable { " (landed: must be 0)" } else { " from v + a·Δt" }
+                )
+            });
+        }
+    }
+}

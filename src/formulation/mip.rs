@@ -1,0 +1,871 @@
+//! The mixed-integer side: modes, connections and logic rules 1–12, region
+//! membership, box dynamics with explicit integration, contact forces with
+//! shutdown, friction pyramids and polyhedral force limits, the linear latch
+//! moment balance of manipulated boxes, ground and point speed limits,
+//! continuity of connections, and polyhedral relaxations of the kinematics.
+//!
+//! Paper symbols: box mode z_B,i → [`MipVars::box_mode`], unit mode z_L,i →
+//! [`MipVars::unit_mode`], box-anchor connection z_S,2/3 →
+//! [`MipVars::box_anchor`], wall connection z_W,2 → [`MipVars::wall`],
+//! chaining z_Ac / z_Lc → [`MipVars::chains`], region binaries δ →
+//! [`MipVars::box_region`] / [`MipVars::point_region`], forces f_i →
+//! [`MipVars::force`].
+
+use super::directions::{directions, inner_scale};
+use super::{BoxMode, Chain, ContactKind, StepModes, UnitMode};
+use crate::model::{chain_length, face_offset, End, World, BOX_FACES, FACE_NORMALS, FRAMES, LINKS};
+use crate::scenario::{GoalMode, Scenario};
+use crate::solve::{Expr, MipModel, Var};
+
+/// Three variables of a 3-vector.
+pub type Var3 = [Var; 3];
+
+/// A box-anchor connection binary: unit `unit`'s end `end` on face `face` of box `box_index`.
+#[derive(Debug, Clone, Copy)]
+pub struct BoxAnchorVar {
+    /// Unit.
+    pub unit: usize,
+    /// End of the unit.
+    pub end: End,
+    /// Box.
+    pub box_index: usize,
+    /// Face.
+    pub face: usize,
+    /// Arm (z_S,2) or leg (z_S,3).
+    pub kind: ContactKind,
+    /// The binary.
+    pub var: Var,
+}
+
+/// Handles of every MIP variable, indexed `[entity][t]…`.
+#[derive(Debug, Clone, Default)]
+pub struct MipVars {
+    /// z_B: one-hot box mode `[b][t][BoxMode index]`.
+    pub box_mode: Vec<Vec<[Var; 4]>>,
+    /// p_B: box centre `[b][t]`.
+    pub box_position: Vec<Vec<Var3>>,
+    /// Box velocity at knot t (after a possible landing) `[b][t]`.
+    pub box_velocity: Vec<Vec<Var3>>,
+    /// Box velocity arriving at knot t from the step before `[b][t]` (t ≥ 1).
+    pub box_arrival: Vec<Vec<Var3>>,
+    /// δ_B: region of the whole box `[b][t][r]`.
+    pub box_region: Vec<Vec<Vec<Var>>>,
+    /// z_L: one-hot unit mode `[l][t][UnitMode index]`.
+    pub unit_mode: Vec<Vec<[Var; 5]>>,
+    /// p_L: joint points `[l][t][j]`.
+    pub point: Vec<Vec<[Var3; FRAMES]>>,
+    /// δ_L: region of each joint point `[l][t][j][r]`.
+    pub point_region: Vec<Vec<Vec<Vec<Var>>>>,
+    /// End (base, tip) standing on a floor `[l][t][end]`.
+    pub ground_contact: Vec<Vec<[Var; 2]>>,
+    /// z_W,2: `(unit, end, anchor, var)` per knot.
+    pub wall: Vec<Vec<(usize, End, usize, Var)>>,
+    /// z_S,2 / z_S,3 per knot.
+    pub box_anchor: Vec<Vec<BoxAnchorVar>>,
+    /// z_Ac / z_Lc per knot.
+    pub chains: Vec<Vec<(Chain, Var)>>,
+    /// f: force on box b through face s from unit l `[b][s][l][t]`.
+    pub force: Vec<Vec<Vec<Vec<Var3>>>>,
+    /// τ: latch moment on box b at face s `[b][s][t]`.
+    pub latch_moment: Vec<Vec<Vec<Var3>>>,
+}
+
+/// The MIP of a scenario.
+#[derive(Debug, Clone)]
+pub struct MipFormulation {
+    /// The model.
+    pub model: MipModel,
+    /// Variable handles.
+    pub vars: MipVars,
+    /// Number of knots.
+    pub horizon: usize,
+}
+
+/// Adds |e| ≤ m·(1 − active) (two rows): e = 0 whenever `active` = 1.
+fn implies_zero(model: &mut MipModel, e: Expr, active: Expr, m: f64) {
+    model.le(e.clone() - m * (1.0 - active.clone()));
+    model.le(-e - m * (1.0 - active));
+}
+
+/// Adds e ≤ m·(1 − active): e ≤ 0 whenever `active` = 1.
+fn implies_le(model: &mut MipModel, e: Expr, active: Expr, m: f64) {
+    model.le(e - m * (1.0 - active));
+}
+
+fn sum_vars<'a>(vars: impl IntoIterator<Item = &'a Var>) -> Expr {
+    Expr::sum(vars.into_iter().map(|&v| (v, 1.0)))
+}
+
+fn dot_var(d: [f64; 3], v: Var3) -> Expr {
+    Expr::sum([(v[0], d[0]), (v[1], d[1]), (v[2], d[2])])
+}
+
+impl MipFormulation {
+    /// Builds the MIP of a validated scenario.
+    pub fn new(s: &Scenario, world: &World) -> MipFormulation {
+        let mut b = Builder {
+            s,
+            world,
+            m: MipModel::default(),
+            v: MipVars::default(),
+            dt: s.step_durations(),
+            horizon: s.horizon,
+        };
+        let skip = std::env::var("LIMMS_SKIP").unwrap_or_default();
+        b.variables();
+        if !skip.contains("logic") { b.logic(); }
+        if !skip.contains("regions") { b.regions(); }
+        if !skip.contains("kin") { b.kinematic_relaxations(); }
+        if !skip.contains("latch") { b.latching(); }
+        if !skip.contains("dyn") { b.forces_and_dynamics(); }
+        if !skip.contains("cont") { b.continuity(); }
+        b.initial_and_goal();
+        MipFormulation {
+            model: b.m,
+            vars: b.v,
+            horizon: s.horizon,
+        }
+    }
+
+    /// Reads the discrete decisions of knot `t` from a solution vector.
+    pub fn step_modes(&self, x: &[f64], t: usize) -> StepModes {
+        let on = |v: Var| x[v.index()] > 0.5;
+        let argmax = |vs: &[Var]| {
+            let mut best = 0;
+            for (i, v) in vs.iter().enumerate() {
+                if x[v.index()] > x[vs[best].index()] {
+                    best = i;
+                }
+            }
+            best
+        };
+        let v = &self.vars;
+        StepModes {
+            box_modes: v.box_mode.iter().map(|m| BoxMode::ALL[argmax(&m[t])]).collect(),
+            box_regions: v.box_region.iter().map(|r| argmax(&r[t])).collect(),
+            unit_modes: v.unit_mode.iter().map(|m| UnitMode::ALL[argmax(&m[t])]).collect(),
+            point_regions: v
+                .point_region
+                .iter()
+                .map(|pr| std::array::from_fn(|j| argmax(&pr[t][j])))
+                .collect(),
+            ground_contact: v
+                .ground_contact
+                .iter()
+                .map(|g| [on(g[t][0]), on(g[t][1])])
+                .collect(),
+            wall: v.wall[t]
+                .iter()
+                .filter(|c| on(c.3))
+                .map(|c| (c.0, c.1, c.2))
+                .collect(),
+            box_anchor: v.box_anchor[t]
+                .iter()
+                .filter(|c| on(c.var))
+                .map(|c| (c.unit, c.end, c.box_index, c.face, c.kind))
+                .collect(),
+            chains: v.chains[t].iter().filter(|c| on(c.1)).map(|c| c.0).collect(),
+        }
+    }
+
+    /// Fixes every binary to its value in `x` (used to test an assignment or
+    /// to solve the continuous part with the modes held).
+    pub fn fix_binaries(&mut self, x: &[f64]) {
+        for j in 0..self.model.columns.len() {
+            if self.model.columns[j].integer {
+                let val = x[j].round();
+                self.model.fix(Var(j as u32), val);
+            }
+        }
+    }
+}
+
+struct Builder<'a> {
+    s: &'a Scenario,
+    world: &'a World,
+    m: MipModel,
+    v: MipVars,
+    dt: Vec<f64>,
+    horizon: usize,
+}
+
+impl Builder<'_> {
+    fn units(&self) -> usize {
+        self.s.units.count
+    }
+
+    fn boxes(&self) -> usize {
+        self.s.boxes.len()
+    }
+
+    /// Span of the workspace per axis (big-M of position differences).
+    fn span(&self) -> [f64; 3] {
+        let (lo, hi) = self.world.bounds;
+        [hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]]
+    }
+
+    fn big_m(&self) -> f64 {
+        let s = self.span();
+        s[0].max(s[1]).max(s[2]) + chain_length(&self.s.robot)
+    }
+
+    fn point3(&mut self) -> Var3 {
+        let (lo, hi) = self.world.bounds;
+        [
+            self.m.continuous(lo[0], hi[0]),
+            self.m.continuous(lo[1], hi[1]),
+            self.m.continuous(lo[2], hi[2]),
+        ]
+    }
+
+    fn free3(&mut self, bound: f64) -> Var3 {
+        [
+            self.m.continuous(-bound, bound),
+            self.m.continuous(-bound, bound),
+            self.m.continuous(-bound, bound),
+        ]
+    }
+
+    /// Bound on box speeds: held boxes move with arm tips (≤ point_speed); a
+    /// falling box gains at most g·(total time).
+    fn speed_bound(&self) -> f64 {
+        let total: f64 = self.dt.iter().sum();
+        self.s.limits.point_speed + self.s.limits.gravity * total + 1.0
+    }
+
+    fn variables(&mut self) {
+        let (t_n, l_n, b_n, r_n) = (self.horizon, self.units(), self.boxes(), self.world.regions.len());
+        let vmax = self.speed_bound();
+        for _ in 0..b_n {
+            let mut modes = Vec::new();
+            let mut pos = Vec::new();
+            let mut vel = Vec::new();
+            let mut arr = Vec::new();
+            let mut reg = Vec::new();
+            for _ in 0..t_n {
+                modes.push(std::array::from_fn(|_| self.m.binary()));
+                pos.push(self.point3());
+                vel.push(self.free3(vmax));
+                arr.push(self.free3(vmax));
+                reg.push((0..r_n).map(|_| self.m.binary()).collect());
+            }
+            self.v.box_mode.push(modes);
+            self.v.box_position.push(pos);
+            self.v.box_velocity.push(vel);
+            self.v.box_arrival.push(arr);
+            self.v.box_region.push(reg);
+        }
+        for _ in 0..l_n {
+            let mut modes = Vec::new();
+            let mut pts = Vec::new();
+            let mut reg = Vec::new();
+            let mut contact = Vec::new();
+            for _ in 0..t_n {
+                modes.push(std::array::from_fn(|_| self.m.binary()));
+                pts.push(std::array::from_fn(|_| self.point3()));
+                reg.push(
+                    (0..FRAMES)
+                        .map(|_| (0..r_n).map(|_| self.m.binary()).collect())
+                        .collect(),
+                );
+                contact.push([self.m.binary(), self.m.binary()]);
+            }
+            self.v.unit_mode.push(modes);
+            self.v.point.push(pts);
+            self.v.point_region.push(reg);
+            self.v.ground_contact.push(contact);
+        }
+        for _ in 0..t_n {
+            let mut wall = Vec::new();
+            let mut boxc = Vec::new();
+            let mut chains = Vec::new();
+            for l in 0..l_n {
+                for e in End::BOTH {
+                    for w in 0..self.s.anchors.len() {
+                        wall.push((l, e, w, self.m.binary()));
+                    }
+                    for b in 0..b_n {
+                        for face in 0..BOX_FACES {
+                            for kind in [ContactKind::Arm, ContactKind::Leg] {
+                                boxc.push(BoxAnchorVar {
+                                    unit: l,
+                                    end: e,
+                                    box_index: b,
+                                    face,
+                                    kind,
+                                    var: self.m.binary(),
+                                });
+                            }
+                        }
+                    }
+                }
+            }
+            for kind in [ContactKind::Arm, ContactKind::Leg] {
+                for leader in 0..l_n {
+                    for follower in 0..l_n {
+                        if leader == follower {
+                            continue;
+                        }
+                        for leader_end in End::BOTH {
+                            for follower_end in End::BOTH {
+                                chains.push((
+                                    Chain {
+                                        leader,
+                                        leader_end,
+                                        follower,
+                                        follower_end,
+                                        kind,
+                                    },
+                                    self.m.binary(),
+                                ));
+                            }
+                        }
+                    }
+                }
+            }
+            self.v.wall.push(wall);
+            self.v.box_anchor.push(boxc);
+            self.v.chains.push(chains);
+        }
+        let fmax = self.s.limits.force_max;
+        let tmax = self.s.limits.latch_moment_max;
+        for _ in 0..b_n {
+            let mut per_face = Vec::new();
+            let mut moments = Vec::new();
+            for _ in 0..BOX_FACES {
+                let mut per_unit = Vec::new();
+                for _ in 0..l_n {
+                    per_unit.push((0..t_n).map(|_| self.free3(fmax)).collect());
+                }
+                per_face.push(per_unit);
+                moments.push((0..t_n).map(|_| self.free3(tmax.max(1e-9))).collect());
+            }
+            self.v.force.push(per_face);
+            self.v.latch_moment.push(moments);
+        }
+    }
+
+    /// All connection binaries touching unit l's end e at knot t.
+    fn end_connections(&self, t: usize, l: usize, e: End) -> Vec<Var> {
+        let mut out: Vec<Var> = self.v.wall[t]
+            .iter()
+            .filter(|c| c.0 == l && c.1 == e)
+            .map(|c| c.3)
+            .collect();
+        out.extend(
+            self.v.box_anchor[t]
+                .iter()
+                .filter(|c| c.unit == l && c.end == e)
+                .map(|c| c.var),
+        );
+        out.extend(
+            self.v.chains[t]
+                .iter()
+                .filter(|(c, _)| (c.leader == l && c.leader_end == e) || (c.follower == l && c.follower_end == e))
+                .map(|c| c.1),
+        );
+        out
+    }
+
+    fn box_conns(&self, t: usize, pred: impl Fn(&BoxAnchorVar) -> bool) -> Vec<Var> {
+        self.v.box_anchor[t].iter().filter(|c| pred(c)).map(|c| c.var).collect()
+    }
+
+    fn chain_vars(&self, t: usize, pred: impl Fn(&Chain) -> bool) -> Vec<Var> {
+        self.v.chains[t].iter().filter(|(c, _)| pred(c)).map(|c| c.1).collect()
+    }
+
+    /// Logic rules 1–12 of the paper and the capacity rules of ends and anchors.
+    fn logic(&mut self) {
+        use ContactKind::{Arm, Leg};
+        let (t_n, l_n, b_n) = (self.horizon, self.units(), self.boxes());
+        const ARM: usize = 1;
+        const ADD_ARM: usize = 2;
+        const LEG: usize = 3;
+        const ADD_LEG: usize = 4;
+        const STABLE: usize = 0;
+        const FREE: usize = 1;
+        const MANIP: usize = 2;
+        const QUAD: usize = 3;
+        // Chain depth (MTZ-style) forbids cycles of add-arm / add-leg chains.
+        let depth: Vec<Vec<Var>> = (0..l_n)
+            .map(|_| (0..t_n).map(|_| self.m.continuous(0.0, l_n as f64)).collect())
+            .collect();
+        for t in 0..t_n {
+            for b in 0..b_n {
+                self.m.eq(sum_vars(&self.v.box_mode[b][t]) - 1.0);
+            }
+            for l in 0..l_n {
+                self.m.eq(sum_vars(&self.v.unit_mode[l][t]) - 1.0);
+                // Each end holds at most one connection.
+                for e in End::BOTH {
+                    let c = self.end_connections(t, l, e);
+                    self.m.le(sum_vars(&c) - 1.0);
+                }
+                // A unit holds at most one box anchor (paper: Σ_b Σ_s z_S ≤ 1).
+                let held = self.box_conns(t, |c| c.unit == l);
+                self.m.le(sum_vars(&held) - 1.0);
+                let mode = self.v.unit_mode[l][t];
+                // Rule 3: leg connection ⇒ unit in leg mode.
+                for c in self.box_conns(t, |c| c.unit == l && c.kind == Leg) {
+                    self.m.le(c - mode[LEG]);
+                }
+                // Rule 4: leg mode ⇒ exactly one leg connection.
+                let legs = self.box_conns(t, |c| c.unit == l && c.kind == Leg);
+                self.m.eq(sum_vars(&legs) - mode[LEG]);
+                // Rule 6: arm connection ⇒ unit in arm or add-arm mode.
+                for c in self.box_conns(t, |c| c.unit == l && c.kind == Arm) {
+                    self.m.le(c - mode[ARM] - mode[ADD_ARM]);
+                }
+                // Rule 7: arm mode ⇒ exactly one wall/ground anchor (rule 8 below
+                // makes wall latches imply arm mode).
+                let walls: Vec<Var> = self.v.wall[t].iter().filter(|c| c.0 == l).map(|c| c.3).collect();
+                self.m.eq(sum_vars(&walls) - mode[ARM]);
+                // Rule 8 (with z_L,2[l,t], the paper prints [1,t]).
+                for &w in &walls {
+                    self.m.le(w - mode[ARM]);
+                }
+                // Rule 9: add-arm ⇒ attached to exactly one leader; likewise add-leg.
+                let into_arm = self.chain_vars(t, |c| c.follower == l && c.kind == Arm);
+                self.m.eq(sum_vars(&into_arm) - mode[ADD_ARM]);
+                let into_leg = self.chain_vars(t, |c| c.follower == l && c.kind == Leg);
+                self.m.eq(sum_vars(&into_leg) - mode[ADD_LEG]);
+                // Rule 11: a leader of an add-arm holds no box.
+                let out_arm = self.chain_vars(t, |c| c.leader == l && c.kind == Arm);
+                let arm_box = self.box_conns(t, |c| c.unit == l && c.kind == Arm);
+                self.m.le(sum_vars(&out_arm) + sum_vars(&arm_box) - 1.0);
+                // An add-leg stands on its free end (or carries a further add-leg).
+                let out_leg = self.chain_vars(t, |c| c.leader == l && c.kind == Leg);
+                let gc = self.v.ground_contact[l][t];
+                self.m.le(mode[ADD_LEG] - gc[0] - gc[1] - sum_vars(&out_leg));
+                // A free (wheeled) unit has its base on the floor (paper: δ_Lg[j=0]).
+                self.m.le(mode[0] - gc[0]);
+                // A floor contact needs a free end.
+                for e in End::BOTH {
+                    let c = self.end_connections(t, l, e);
+                    self.m.le(sum_vars(&c) + gc[e.index()] - 1.0);
+                }
+            }
+            // Rule 10: chain ⇒ leader in arm/add-arm (leg/add-leg), follower add-arm (add-leg).
+            let chains = self.v.chains[t].clone();
+            for (c, var) in chains {
+                let lead = self.v.unit_mode[c.leader][t];
+                let fol = self.v.unit_mode[c.follower][t];
+                match c.kind {
+                    Arm => {
+                        self.m.le(var - lead[ARM] - lead[ADD_ARM]);
+                        self.m.le(var - fol[ADD_ARM]);
+                    }
+                    Leg => {
+                        self.m.le(var - lead[LEG] - lead[ADD_LEG]);
+                        self.m.le(var - fol[ADD_LEG]);
+                    }
+                }
+                let n = l_n as f64;
+                // depth[follower] ≥ depth[leader] + 1 when chained.
+                self.m.ge(depth[c.follower][t] - depth[c.leader][t] - 1.0 + (n + 1.0) * (1.0 - Expr::from(var)));
+            }
+            for w in 0..self.s.anchors.len() {
+                let users: Vec<Var> = self.v.wall[t].iter().filter(|c| c.2 == w).map(|c| c.3).collect();
+                self.m.le(sum_vars(&users) - 1.0);
+            }
+            for b in 0..b_n {
+                let mode = self.v.box_mode[b][t];
+                for face in 0..BOX_FACES {
+                    // At most one unit per anchor.
+                    let users = self.box_conns(t, |c| c.box_index == b && c.face == face);
+                    self.m.le(sum_vars(&users) - 1.0);
+                    // Rule 1: quadruped ⇒ every anchor holds a leg.
+                    let legs = self.box_conns(t, |c| c.box_index == b && c.face == face && c.kind == Leg);
+                    self.m.ge(sum_vars(&legs) - mode[QUAD]);
+                    // Rule 2: a leg on the box ⇒ quadruped.
+                    for &lg in &legs {
+                        self.m.le(lg - mode[QUAD]);
+                    }
+                    // Rule 12: stable or free ⇒ anchors empty.
+                    self.m.le(sum_vars(&users) + mode[STABLE] + mode[FREE] - 1.0);
+                }
+                // Rule 5: manipulated ⇒ at least one arm connection.
+                let arms = self.box_conns(t, |c| c.box_index == b && c.kind == Arm);
+                self.m.ge(sum_vars(&arms) - mode[MANIP]);
+                // Arms hold a box only while it is manipulated (quadruped anchors are full of legs).
+                for &a in &arms {
+                    self.m.le(a - mode[MANIP]);
+                }
+            }
+        }
+    }
+
+    /// Every box (all corners) in one region, every joint point in one region;
+    /// stable boxes and ground contacts at the floor height of their region.
+    fn regions(&mut self) {
+        let (t_n, l_n, b_n) = (self.horizon, self.units(), self.boxes());
+        let (lo, hi) = self.world.bounds;
+        let corners_of_world: Vec<[f64; 3]> = (0..8)
+            .map(|i| std::array::from_fn(|k| if (i >> k) & 1 == 1 { hi[k] } else { lo[k] }))
+            .collect();
+        let facet_m = |a: [f64; 3], off: f64| {
+            corners_of_world
+                .iter()
+                .map(|c| a[0] * c[0] + a[1] * c[1] + a[2] * c[2] - off)
+                .fold(0.0, f64::max)
+        };
+        let zspan = self.span()[2];
+        for b in 0..b_n {
+            let half = [self.s.boxes[b].size[0] / 2.0, self.s.boxes[b].size[1] / 2.0, self.s.boxes[b].size[2] / 2.0];
+            for t in 0..t_n {
+                let regs = self.v.box_region[b][t].clone();
+                self.m.eq(sum_vars(&regs) - 1.0);
+                let p = self.v.box_position[b][t];
+                let stable = self.v.box_mode[b][t][0];
+                for (r, &delta) in regs.iter().enumerate() {
+                    for f in self.world.regions[r].shrunk_facets(half) {
+                        let mm = facet_m(f.normal, f.offset);
+                        implies_le(&mut self.m, dot_var(f.normal, p) - f.offset, delta.into(), mm);
+                    }
+                    match self.world.floors[r] {
+                        Some(z) => {
+                            // stable ∧ δ_r ⇒ bottom on the floor z.
+                            let e = Expr::from(p[2]) - (z + half[2]);
+                            let both = Expr::from(stable) + delta - 1.0;
+                            implies_zero(&mut self.m, e, both, zspan + half[2]);
+                        }
+                        None => self.m.le(stable + delta - 1.0),
+                    }
+                }
+            }
+        }
+        for l in 0..l_n {
+            for t in 0..t_n {
+                for j in 0..FRAMES {
+                    let regs = self.v.point_region[l][t][j].clone();
+                    self.m.eq(sum_vars(&regs) - 1.0);
+                    let p = self.v.point[l][t][j];
+                    for (r, &delta) in regs.iter().enumerate() {
+                        for f in self.world.regions[r].facets.clone() {
+                            let mm = facet_m(f.normal, f.offset);
+                            implies_le(&mut self.m, dot_var(f.normal, p) - f.offset, delta.into(), mm);
+                        }
+                    }
+                }
+                for e in End::BOTH {
+                    let contact = self.v.ground_contact[l][t][e.index()];
+                    let j = e.frame();
+                    let p = self.v.point[l][t][j];
+                    let regs = self.v.point_region[l][t][j].clone();
+                    for (r, &delta) in regs.iter().enumerate() {
+                        match self.world.floors[r] {
+                            Some(z) => {
+                                let both = Expr::from(contact) + delta - 1.0;
+                                implies_zero(&mut self.m, Expr::from(p[2]) - z, both, zspan);
+                            }
+                            None => self.m.le(contact + delta - 1.0),
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// Valid relaxations of the NLP kinematics: ‖p[j+1] − p[j]‖ ≤ ℓ_j (13
+    /// directions, outer), point speeds between knots, ground speed of free units.
+    fn kinematic_relaxations(&mut self) {
+        let (t_n, l_n) = (self.horizon, self.units());
+        let lengths = self.s.robot.link_lengths.clone();
+        let vp = self.s.limits.point_speed;
+        let vg = self.s.limits.ground_speed;
+        let span = self.span();
+        for l in 0..l_n {
+            for t in 0..t_n {
+                for (j, &len) in lengths.iter().enumerate().take(LINKS) {
+                    let (a, b) = (self.v.point[l][t][j], self.v.point[l][t][j + 1]);
+                    for d in directions() {
+                        let e = dot_var(*d, b) - dot_var(*d, a);
+                        self.m.range(e, -len, len);
+                    }
+                }
+                // Reach between the ends of the chain and between the inner
+                // frames of the end links, restricted to the inner polytope of
+                // the ball of the chain length: MIP positions then stay inside
+                // the true reach instead of exploiting the outer relaxation.
+                let inner = inner_scale();
+                let spans = [(0, FRAMES - 1), (1, FRAMES - 2)];
+                for (i, j) in spans {
+                    let reach: f64 = lengths[i..j].iter().sum();
+                    let (a, b) = (self.v.point[l][t][i], self.v.point[l][t][j]);
+                    for d in directions() {
+                        let e = dot_var(*d, b) - dot_var(*d, a);
+                        self.m.range(e, -inner * reach, inner * reach);
+                    }
+                }
+                if t + 1 < t_n {
+                    let step = self.dt[t];
+                    for j in 0..FRAMES {
+                        let (a, b) = (self.v.point[l][t][j], self.v.point[l][t + 1][j]);
+                        for k in 0..3 {
+                            self.m.range(b[k] - a[k], -vp * step, vp * step);
+                        }
+                    }
+                    // Free at t and t+1 ⇒ base moves at most ground_speed·Δt.
+                    let (f0, f1) = (self.v.unit_mode[l][t][0], self.v.unit_mode[l][t + 1][0]);
+                    let (a, b) = (self.v.point[l][t][0], self.v.point[l][t + 1][0]);
+                    for k in 0..3 {
+                        let both = Expr::from(f0) + f1 - 1.0;
+                        let mm = span[k];
+                        implies_le(&mut self.m, b[k] - a[k] - vg * step, both.clone(), mm);
+                        implies_le(&mut self.m, a[k] - b[k] - vg * step, both, mm);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Latching: a latched end sits on its anchor and its end link points out of it.
+    fn latching(&mut self) {
+        let t_n = self.horizon;
+        let lengths = self.s.robot.link_lengths.clone();
+        let mm = self.big_m();
+        for t in 0..t_n {
+            let walls = self.v.wall[t].clone();
+            for (l, e, w, var) in walls {
+                let a = &self.s.anchors[w];
+                let p_end = self.v.point[l][t][e.frame()];
+                let p_in = self.v.point[l][t][e.inner_frame()];
+                let len = lengths[e.link()];
+                for k in 0..3 {
+                    implies_zero(&mut self.m, p_end[k] - a.position[k], var.into(), mm);
+                    implies_zero(&mut self.m, p_in[k] - (a.position[k] + len * a.normal[k]), var.into(), mm);
+                }
+            }
+            let boxc = self.v.box_anchor[t].clone();
+            for c in boxc {
+                let o = face_offset(self.s.boxes[c.box_index].size, c.face);
+                let n = FACE_NORMALS[c.face];
+                let pb = self.v.box_position[c.box_index][t];
+                let p_end = self.v.point[c.unit][t][c.end.frame()];
+                let p_in = self.v.point[c.unit][t][c.end.inner_frame()];
+                let len = lengths[c.end.link()];
+                for k in 0..3 {
+                    implies_zero(&mut self.m, p_end[k] - pb[k] - o[k], c.var.into(), mm);
+                    implies_zero(&mut self.m, p_in[k] - pb[k] - (o[k] + len * n[k]), c.var.into(), mm);
+                }
+            }
+            let chains = self.v.chains[t].clone();
+            for (c, var) in chains {
+                let a_end = self.v.point[c.leader][t][c.leader_end.frame()];
+                let a_in = self.v.point[c.leader][t][c.leader_end.inner_frame()];
+                let b_end = self.v.point[c.follower][t][c.follower_end.frame()];
+                let b_in = self.v.point[c.follower][t][c.follower_end.inner_frame()];
+                let ratio = lengths[c.follower_end.link()] / lengths[c.leader_end.link()];
+                for k in 0..3 {
+                    implies_zero(&mut self.m, a_end[k] - b_end[k], var.into(), mm);
+                    // The two end links are collinear and point away from each other.
+                    let e = (b_in[k] - b_end[k]) + ratio * (a_in[k] - a_end[k]);
+                    implies_zero(&mut self.m, e, var.into(), mm);
+                }
+            }
+        }
+    }
+
+    /// Force shutdown, polyhedral force / moment limits, friction pyramids of
+    /// legs, box dynamics with explicit integration, and the linear moment
+    /// balance of manipulated boxes.
+    fn forces_and_dynamics(&mut self) {
+        let (t_n, l_n, b_n) = (self.horizon, self.units(), self.boxes());
+        let fmax = self.s.limits.force_max;
+        let tmax = self.s.limits.latch_moment_max;
+        let mu = self.s.limits.friction;
+        let g = self.s.limits.gravity;
+        let inner = inner_scale();
+        let vmax = self.speed_bound();
+        for b in 0..b_n {
+            let mass = self.s.boxes[b].mass;
+            let size = self.s.boxes[b].size;
+            for t in 0..t_n {
+                let mode = self.v.box_mode[b][t];
+                let mut total = [Expr::zero(), Expr::zero(), Expr::zero()];
+                let mut moment = [Expr::zero(), Expr::zero(), Expr::zero()];
+                for face in 0..BOX_FACES {
+                    let o = face_offset(size, face);
+                    let tau = self.v.latch_moment[b][face][t];
+                    let arms_here = self.box_conns(t, |c| c.box_index == b && c.face == face && c.kind == ContactKind::Arm);
+                    for d in directions() {
+                        let e = dot_var(*d, tau);
+                        let lim = tmax * inner;
+                        self.m.le(e.clone() - lim * sum_vars(&arms_here));
+                        self.m.le(-e - lim * sum_vars(&arms_here));
+                    }
+                    for k in 0..3 {
+                        moment[k] += Expr::from(tau[k]);
+                    }
+                    for l in 0..l_n {
+                        let f = self.v.force[b][face][l][t];
+                        let conns = self.box_conns(t, |c| c.box_index == b && c.face == face && c.unit == l);
+                        let arm = self.box_conns(t, |c| c.box_index == b && c.face == face && c.unit == l && c.kind == ContactKind::Arm);
+                        let leg = self.box_conns(t, |c| c.box_index == b && c.face == face && c.unit == l && c.kind == ContactKind::Leg);
+                        // Shutdown and polyhedral inner ‖f‖ ≤ f_max.
+                        for d in directions() {
+                            let e = dot_var(*d, f);
+                            self.m.le(e.clone() - fmax * inner * sum_vars(&conns));
+                            self.m.le(-e - fmax * inner * sum_vars(&conns));
+                        }
+                        // A leg pushes only while its foot stands on a floor.
+                        let gc = self.v.ground_contact[l][t];
+                        let out_leg = self.chain_vars(t, |c| c.leader == l && c.kind == ContactKind::Leg);
+                        for k in 0..3 {
+                            let support = Expr::from(gc[0]) + gc[1] + sum_vars(&out_leg) + sum_vars(&arm);
+                            self.m.le(Expr::from(f[k]) - fmax * support.clone());
+                            self.m.le(-Expr::from(f[k]) - fmax * support);
+                        }
+                        // Friction pyramid (4 facets, inner: |f_x|,|f_y| ≤ μ/√2·f_z).
+                        let is_leg = sum_vars(&leg);
+                        let c = mu / 2f64.sqrt();
+                        let mm = fmax * (1.0 + c);
+                        implies_le(&mut self.m, -Expr::from(f[2]), is_leg.clone(), mm);
+                        for k in 0..2 {
+                            implies_le(&mut self.m, f[k] - c * f[2], is_leg.clone(), mm);
+                            implies_le(&mut self.m, -Expr::from(f[k]) - c * f[2], is_leg.clone(), mm);
+                        }
+                        for k in 0..3 {
+                            total[k] += Expr::from(f[k]);
+                        }
+                        // o × f (linear: o is constant).
+                        moment[0] += o[1] * f[2] - o[2] * f[1];
+                        moment[1] += o[2] * f[0] - o[0] * f[2];
+                        moment[2] += o[0] * f[1] - o[1] * f[0];
+                    }
+                }
+                // Moment balance of a manipulated box: Σ o×f + Σ τ = 0.
+                let mmom = 2.0 * (BOX_FACES as f64) * (fmax * size.iter().cloned().fold(0.0, f64::max) + tmax);
+                for k in 0..3 {
+                    implies_zero(&mut self.m, moment[k].clone(), mode[2].into(), mmom);
+                }
+                // Stable ⇒ at rest.
+                let vel = self.v.box_velocity[b][t];
+                for k in 0..3 {
+                    implies_zero(&mut self.m, vel[k].into(), mode[0].into(), vmax);
+                }
+                if t + 1 < t_n {
+                    let dt = self.dt[t];
+                    let arr = self.v.box_arrival[b][t + 1];
+                    let p0 = self.v.box_position[b][t];
+                    let p1 = self.v.box_position[b][t + 1];
+                    let v1 = self.v.box_velocity[b][t + 1];
+                    for k in 0..3 {
+                        // m (v⁻[t+1] − v[t]) / Δt = Σ f − m g (1 − z_stable).
+                        let mut e = Expr::from(arr[k]) - vel[k] - (dt / mass) * total[k].clone();
+                        if k == 2 {
+                            e += g * dt * (1.0 - Expr::from(mode[0]));
+                        }
+                        self.m.eq(e);
+                        // p[t+1] = p[t] + ½ (v[t] + v⁻[t+1]) Δt.
+                        self.m.eq(p1[k] - p0[k] - (0.5 * dt) * (vel[k] + arr[k]));
+                        // v[t+1] = v⁻[t+1] unless the box lands (stable at t+1).
+                        let stable_next = self.v.box_mode[b][t + 1][0];
+                        implies_zero(&mut self.m, v1[k] - arr[k], 1.0 - Expr::from(stable_next), 2.0 * vmax);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Continuity: a connection made at t is kept for n knots (or to the end).
+    fn continuity(&mut self) {
+        let n = self.s.limits.continuity;
+        let t_n = self.horizon;
+        if n <= 1 {
+            return;
+        }
+        let series: Vec<Vec<Var>> = {
+            let mut s = Vec::new();
+            let count_w = self.v.wall[0].len();
+            for i in 0..count_w {
+                s.push((0..t_n).map(|t| self.v.wall[t][i].3).collect());
+            }
+            for i in 0..self.v.box_anchor[0].len() {
+                s.push((0..t_n).map(|t| self.v.box_anchor[t][i].var).collect());
+            }
+            for i in 0..self.v.chains[0].len() {
+                s.push((0..t_n).map(|t| self.v.chains[t][i].1).collect());
+            }
+            s
+        };
+        for c in series {
+            for t in 0..t_n {
+                for k in 1..n {
+                    if t + k >= t_n {
+                        break;
+                    }
+                    // c[t+k] ≥ c[t] − c[t−1]
+                    let mut e = Expr::from(c[t + k]) - c[t];
+                    if t > 0 {
+                        e += Expr::from(c[t - 1]);
+                    }
+                    self.m.ge(e);
+                }
+            }
+        }
+    }
+
+    /// Start state (boxes stable at their start, units free in the start
+    /// region) and the goal (constraint and L1 distance cost).
+    fn initial_and_goal(&mut self) {
+        let (t_n, l_n, b_n) = (self.horizon, self.units(), self.boxes());
+        for b in 0..b_n {
+            let spec = &self.s.boxes[b];
+            let p = self.v.box_position[b][0];
+            for k in 0..3 {
+                self.m.fix(p[k], spec.start[k]);
+                self.m.fix(self.v.box_velocity[b][0][k], 0.0);
+                self.m.fix(self.v.box_arrival[b][0][k], 0.0);
+            }
+            self.m.fix(self.v.box_mode[b][0][0], 1.0);
+            let goal = &self.world.goals[b];
+            let half = [spec.size[0] / 2.0, spec.size[1] / 2.0, spec.size[2] / 2.0];
+            let last = self.v.box_position[b][t_n - 1];
+            if spec.goal.required {
+                for f in goal.shrunk_facets(half) {
+                    self.m.le(dot_var(f.normal, last) - f.offset);
+                }
+            }
+            if spec.goal.mode == GoalMode::Stable {
+                self.m.fix(self.v.box_mode[b][t_n - 1][0], 1.0);
+            }
+            let centre = goal.centroid();
+            let w = self.s.objective.goal_distance;
+            for k in 0..3 {
+                let d = self.m.continuous(0.0, f64::INFINITY);
+                self.m.ge(d - last[k] + centre[k]);
+                self.m.ge(d + last[k] - centre[k]);
+                self.m.minimize(w * d);
+            }
+            // Small effort term on forces (L1, scaled by 1/f_max).
+            let we = self.s.objective.force_effort / self.s.limits.force_max;
+            if we > 0.0 {
+                for face in 0..BOX_FACES {
+                    for l in 0..l_n {
+                        for t in 0..t_n {
+                            let f = self.v.force[b][face][l][t];
+                            for k in 0..3 {
+                                let a = self.m.continuous(0.0, f64::INFINITY);
+                                self.m.ge(a - f[k]);
+                                self.m.ge(a + f[k]);
+                                self.m.minimize(we * a);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let start = self.world.start_region.clone();
+        for l in 0..l_n {
+            self.m.fix(self.v.unit_mode[l][0][0], 1.0);
+            for j in 0..FRAMES {
+                let p = self.v.point[l][0][j];
+                for f in &start.facets {
+                    self.m.le(dot_var(f.normal, p) - f.offset);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,276 @@
+//! The two halves of the MINLP. [`mip`] holds the logic rules, contacts, box
+//! dynamics and environment regions; [`nlp`] holds the rotation-matrix
+//! kinematics, latching, separating planes and moment balance. They share the
+//! mode vocabulary defined here and meet in the consensus variables.
+
+pub mod directions;
+pub mod mip;
+pub mod nlp;
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::End;
+
+/// Mode of a box (z_B,i in the paper).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BoxMode {
+    /// z_B,1: resting on a floor, gravity compensated by the ground.
+    Stable,
+    /// z_B,2: in the air under gravity only.
+    Free,
+    /// z_B,3: held by at least one arm.
+    Manipulated,
+    /// z_B,4: body of a quadruped, all four anchors hold legs.
+    QuadrupedBody,
+}
+
+impl BoxMode {
+    /// All box modes in the paper's order.
+    pub const ALL: [BoxMode; 4] = [
+        BoxMode::Stable,
+        BoxMode::Free,
+        BoxMode::Manipulated,
+        BoxMode::QuadrupedBody,
+    ];
+}
+
+/// Mode of a unit (z_L,i in the paper).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum UnitMode {
+    /// z_L,1: wheeled on the ground, base end on the floor.
+    Free,
+    /// z_L,2: latched to a wall/ground anchor, may hold a box.
+    Arm,
+    /// z_L,3: latched to the free end of an arm (or add-arm), extends it.
+    AddArm,
+    /// z_L,4: latched to a box anchor, foot on the ground.
+    Leg,
+    /// z_L,5: latched to the foot of a leg (or add-leg), extends it.
+    AddLeg,
+}
+
+impl UnitMode {
+    /// All unit modes in the paper's order.
+    pub const ALL: [UnitMode; 5] = [
+        UnitMode::Free,
+        UnitMode::Arm,
+        UnitMode::AddArm,
+        UnitMode::Leg,
+        UnitMode::AddLeg,
+    ];
+}
+
+/// Whether a box-anchor connection carries an arm or a leg (z_S,2 / z_S,3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactKind {
+    /// The unit holds the box as (part of) an arm.
+    Arm,
+    /// The unit carries the box as a leg.
+    Leg,
+}
+
+/// What an end of a unit is latched to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Target {
+    /// Environment anchor s_w (index into `scenario.anchors`).
+    WallAnchor {
+        /// Anchor index.
+        anchor: usize,
+    },
+    /// Side-face anchor s_b of a box.
+    BoxAnchor {
+        /// Box index.
+        #[serde(rename = "box")]
+        box_index: usize,
+        /// Face index (0..4: +x, −x, +y, −y).
+        face: usize,
+        /// Arm or leg.
+        contact: ContactKind,
+    },
+    /// An end of another unit (add-arm / add-leg chaining, z_Ac / z_Lc).
+    Unit {
+        /// The other unit.
+        unit: usize,
+        /// Which of its ends.
+        end: EndName,
+    },
+}
+
+/// Serializable unit end.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EndName {
+    /// Frame 0.
+    Base,
+    /// Frame 7.
+    Tip,
+}
+
+impl From<End> for EndName {
+    fn from(e: End) -> EndName {
+        match e {
+            End::Base => EndName::Base,
+            End::Tip => EndName::Tip,
+        }
+    }
+}
+
+impl From<EndName> for End {
+    fn from(e: EndName) -> End {
+        match e {
+            EndName::Base => End::Base,
+            EndName::Tip => End::Tip,
+        }
+    }
+}
+
+/// A chain link between two units: `follower` attaches as add-arm/add-leg to
+/// `leader`'s end.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Chain {
+    /// l_pr.
+    pub leader: usize,
+    /// End of l_pr used.
+    pub leader_end: End,
+    /// l_po.
+    pub follower: usize,
+    /// End of l_po used.
+    pub follower_end: End,
+    /// Arm chain (z_Ac) or leg chain (z_Lc).
+    pub kind: ContactKind,
+}
+
+/// The discrete decisions of one knot, as chosen by the MIP.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepModes {
+    /// Mode of each box.
+    pub box_modes: Vec<BoxMode>,
+    /// Region of each box (all corners inside).
+    pub box_regions: Vec<usize>,
+    /// Mode of each unit.
+    pub unit_modes: Vec<UnitMode>,
+    /// Region of each joint point, per unit.
+    pub point_regions: Vec<[usize; crate::model::FRAMES]>,
+    /// Whether each end (base, tip) of each unit stands on a floor.
+    pub ground_contact: Vec<[bool; 2]>,
+    /// Latches to wall anchors: (unit, end, anchor).
+    pub wall: Vec<(usize, End, usize)>,
+    /// Latches to box anchors: (unit, end, box, face, kind).
+    pub box_anchor: Vec<(usize, End, usize, usize, ContactKind)>,
+    /// Unit-to-unit chains.
+    pub chains: Vec<Chain>,
+}
+
+impl StepModes {
+    /// The target an end is latched to, if any.
+    pub fn target(&self, unit: usize, end: End) -> Option<Target> {
+        for &(l, e, w) in &self.wall {
+            if l == unit && e == end {
+                return Some(Target::WallAnchor { anchor: w });
+            }
+        }
+        for &(l, e, b, s, k) in &self.box_anchor {
+            if l == unit && e == end {
+                return Some(Target::BoxAnchor {
+                    box_index: b,
+                    face: s,
+                    contact: k,
+                });
+            }
+        }
+        for c in &self.chains {
+            if c.leader == unit && c.leader_end == end {
+                return Some(Target::Unit {
+                    unit: c.follower,
+                    end: c.follower_end.into(),
+                });
+            }
+            if c.follower == unit && c.follower_end == end {
+                return Some(Target::Unit {
+                    unit: c.leader,
+                    end: c.leader_end.into(),
+                });
+            }
+        }
+        None
+    }
+
+    /// The unit-end holding box anchor (b, s), if any.
+    pub fn holder(&self, b: usize, s: usize) -> Option<(usize, End, ContactKind)> {
+        self.box_anchor
+            .iter()
+            .find(|&&(_, _, bb, ss, _)| bb == b && ss == s)
+            .map(|&(l, e, _, _, k)| (l, e, k))
+    }
+
+    /// The foot of the leg chain starting at unit `l` whose box end is `box_end`:
+    /// follows add-leg chains to the last unit and returns its free end.
+    pub fn foot(&self, l: usize, box_end: End) -> (usize, End) {
+        let (mut unit, mut end) = (l, box_end.other());
+        for _ in 0..self.unit_modes.len() {
+            match self
+                .chains
+                .iter()
+                .find(|c| c.kind == ContactKind::Leg && c.leader == unit && c.leader_end == end)
+            {
+                Some(c) => {
+                    unit = c.follower;
+                    end = c.follower_end.other();
+                }
+                None => break,
+            }
+        }
+        (unit, end)
+    }
+}
+
+/// Constraint families, for violation reports (NLP and polish).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Family {
+    /// Link lengths, joint axes, orthonormal frames.
+    Kinematics,
+    /// End pinned to its anchor, end link aligned.
+    Latching,
+    /// Points inside their regions, ground contacts on the floor.
+    Regions,
+    /// Separating planes between units and between units and boxes.
+    Collision,
+    /// Force and latch-moment norms, friction cones.
+    Forces,
+    /// Moment balance of every box.
+    Moments,
+    /// Box dynamics and integration.
+    Dynamics,
+    /// Point and ground speed limits between knots.
+    Speed,
+    /// Box inside its goal region at the final knot.
+    Goal,
+    /// Variable bounds.
+    Bounds,
+}
+
+impl Family {
+    /// All families in report order.
+    pub const ALL: [Family; 10] = [
+        Family::Kinematics,
+        Family::Latching,
+        Family::Regions,
+        Family::Collision,
+        Family::Forces,
+        Family::Moments,
+        Family::Dynamics,
+        Family::Speed,
+        Family::Goal,
+        Family::Bounds,
+    ];
+
+    /// Index in [`Family::ALL`].
+    pub fn index(self) -> usize {
+        Family::ALL.iter().position(|&f| f == self).expect("listed")
+    }
+}

@@ -1,0 +1,620 @@
+//! The nonlinear side, given the modes and connections of the MIP: rotation
+//! kinematics of every unit, latching of ends to anchors and to each other,
+//! separating planes (unit–unit, unit–box), force and latch-moment norms,
+//! friction cones and the moment balance of every box. Built per knot, so the
+//! ADMM step solves T small NLPs in parallel; the polish step builds all knots
+//! into one model and adds the couplings (dynamics, speeds).
+//!
+//! Rotations: link k carries R_k = [x_k, z_k × x_k, z_k], with x_k the link
+//! axis and z_k the bend axis. A twist joint shares x between its two links, a
+//! bend joint shares z, so the paper's axis-alignment equation
+//! R[j−1]·z = R[j]·z holds by construction and the remaining equations
+//! (‖x‖ = ‖z‖ = 1, x·z = 0 for the vectors a link owns) are non-redundant.
+//! Positions follow p[k+1] = p[k] + ℓ_k·x_k.
+
+use std::collections::BTreeMap;
+
+use super::{BoxMode, ContactKind, Family, StepModes, UnitMode};
+use crate::model::{corner_offsets, face_offset, End, World, BOX_FACES, FACE_NORMALS, FRAMES, LINKS};
+use crate::scenario::{JointAxis, Scenario};
+use crate::solve::expr::{const3, cross3, dot3, vec3, Vec3};
+use crate::solve::{Expr, NlpModel, Var};
+
+/// Three variables of a 3-vector.
+pub type Var3 = [Var; 3];
+
+/// A body that takes part in collision avoidance.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Body {
+    /// A unit (its 8 joint points).
+    Unit(usize),
+    /// A box (its 8 corners).
+    Box(usize),
+}
+
+/// Values of the NLP quantities at one knot: warm start in, solution out.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct KnotState {
+    /// p_B per box.
+    pub box_position: Vec<[f64; 3]>,
+    /// Box velocity per box (polish only; zero elsewhere).
+    pub box_velocity: Vec<[f64; 3]>,
+    /// Joint points per unit.
+    pub points: Vec<[[f64; 3]; FRAMES]>,
+    /// Link axes x_k per unit.
+    pub axes: Vec<[[f64; 3]; LINKS]>,
+    /// Bend axes z_k per unit.
+    pub bends: Vec<[[f64; 3]; LINKS]>,
+    /// Contact forces on box b at face s from unit l, key (b, s, l).
+    pub forces: BTreeMap<(usize, usize, usize), [f64; 3]>,
+    /// Latch moments on box b at face s, key (b, s).
+    pub latch_moments: BTreeMap<(usize, usize), [f64; 3]>,
+    /// Separating planes (a, b) per pair of bodies.
+    pub planes: BTreeMap<(Body, Body), ([f64; 3], f64)>,
+}
+
+fn norm(v: [f64; 3]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn normalize_or(v: [f64; 3], fallback: [f64; 3]) -> [f64; 3] {
+    let n = norm(v);
+    if n > 1e-9 {
+        [v[0] / n, v[1] / n, v[2] / n]
+    } else {
+        fallback
+    }
+}
+
+/// A unit vector orthogonal to `x`, close to `hint`.
+fn orthogonal_to(x: [f64; 3], hint: [f64; 3]) -> [f64; 3] {
+    let h = sub(hint, [x[0] * dot(x, hint), x[1] * dot(x, hint), x[2] * dot(x, hint)]);
+    if norm(h) > 1e-6 {
+        return normalize_or(h, [0.0, 0.0, 1.0]);
+    }
+    let alt = if x[2].abs() < 0.9 { [0.0, 0.0, 1.0] } else { [1.0, 0.0, 0.0] };
+    normalize_or(cross(x, cross(alt, x)), [0.0, 1.0, 0.0])
+}
+
+impl KnotState {
+    /// Derives link axes and bend axes from joint points (a warm start from
+    /// the MIP's points, which obey only relaxed kinematics).
+    pub fn derive_rotations(&mut self, robot: &crate::scenario::Robot) {
+        self.axes.clear();
+        self.bends.clear();
+        for pts in &self.points {
+            let mut x = [[1.0, 0.0, 0.0]; LINKS];
+            for k in 0..LINKS {
+                let fallback = if k > 0 { x[k - 1] } else { [1.0, 0.0, 0.0] };
+                x[k] = normalize_or(sub(pts[k + 1], pts[k]), fallback);
+            }
+            // Bend axis: normal of the plane of the bend links, when defined.
+            let mut plane = [0.0; 3];
+            for k in 1..LINKS - 1 {
+                let c = cross(x[k], x[k + 1]);
+                if norm(c) > norm(plane) {
+                    plane = c;
+                }
+            }
+            let mut z = [[0.0; 3]; LINKS];
+            let hint = if norm(plane) > 1e-6 { plane } else { [0.0, 0.0, 1.0] };
+            for k in 0..LINKS {
+                z[k] = orthogonal_to(x[k], hint);
+            }
+            let _ = robot;
+            self.axes.push(x);
+            self.bends.push(z);
+        }
+    }
+}
+
+/// Handles of the NLP variables of one knot.
+#[derive(Debug, Clone, Default)]
+pub struct KnotVars {
+    /// Knot index.
+    pub t: usize,
+    /// p_B per box.
+    pub box_position: Vec<Var3>,
+    /// Box velocity per box (polish only).
+    pub box_velocity: Vec<Option<Var3>>,
+    /// Box arrival velocity per box (polish only, t ≥ 1).
+    pub box_arrival: Vec<Option<Var3>>,
+    /// Joint points per unit.
+    pub points: Vec<[Var3; FRAMES]>,
+    /// x_k per unit (shared across twist joints).
+    pub axes: Vec<[Var3; LINKS]>,
+    /// z_k per unit (shared across bend joints).
+    pub bends: Vec<[Var3; LINKS]>,
+    /// Forces of connected anchors, key (b, s, l).
+    pub forces: BTreeMap<(usize, usize, usize), Var3>,
+    /// Latch moments of arm-held anchors, key (b, s).
+    pub latch_moments: BTreeMap<(usize, usize), Var3>,
+    /// Separating planes (a, b) per pair.
+    pub planes: BTreeMap<(Body, Body), (Var3, Var)>,
+}
+
+impl KnotVars {
+    /// Reads the knot's values from a solution vector.
+    pub fn read(&self, x: &[f64]) -> KnotState {
+        let v3 = |v: &Var3| [x[v[0].index()], x[v[1].index()], x[v[2].index()]];
+        KnotState {
+            box_position: self.box_position.iter().map(v3).collect(),
+            box_velocity: self
+                .box_velocity
+                .iter()
+                .map(|v| v.as_ref().map(v3).unwrap_or([0.0; 3]))
+                .collect(),
+            points: self.points.iter().map(|p| std::array::from_fn(|j| v3(&p[j]))).collect(),
+            axes: self.axes.iter().map(|p| std::array::from_fn(|j| v3(&p[j]))).collect(),
+            bends: self.bends.iter().map(|p| std::array::from_fn(|j| v3(&p[j]))).collect(),
+            forces: self.forces.iter().map(|(k, v)| (*k, v3(v))).collect(),
+            latch_moments: self.latch_moments.iter().map(|(k, v)| (*k, v3(v))).collect(),
+            planes: self
+                .planes
+                .iter()
+                .map(|(k, (a, b))| (*k, (v3(a), x[b.index()])))
+                .collect(),
+        }
+    }
+}
+
+/// Builds NLPs knot by knot into one model.
+pub struct NlpBuilder<'a> {
+    s: &'a Scenario,
+    world: &'a World,
+    /// The model being built.
+    pub model: NlpModel,
+    /// Variables of every knot added, in order.
+    pub knots: Vec<KnotVars>,
+    /// Proximal weight on every variable towards its warm start.
+    pub proximal: f64,
+    /// Set when knots are coupled by dynamics (polish): a box resting at two
+    /// consecutive knots then gets its floor equation only once.
+    pub coupled: bool,
+    prev_box_modes: Option<Vec<BoxMode>>,
+}
+
+fn fam(f: Family) -> usize {
+    f.index()
+}
+
+impl<'a> NlpBuilder<'a> {
+    /// An empty builder.
+    pub fn new(s: &'a Scenario, world: &'a World) -> Self {
+        NlpBuilder {
+            s,
+            world,
+            model: NlpModel::default(),
+            knots: Vec::new(),
+            proximal: 1e-6,
+            coupled: false,
+            prev_box_modes: None,
+        }
+    }
+
+    fn var3(&mut self, lo: f64, hi: f64, init: [f64; 3]) -> Var3 {
+        [
+            self.model.var(lo, hi, init[0]),
+            self.model.var(lo, hi, init[1]),
+            self.model.var(lo, hi, init[2]),
+        ]
+    }
+
+    fn point_var3(&mut self, init: [f64; 3]) -> Var3 {
+        let (lo, hi) = self.world.bounds;
+        [
+            self.model.var(lo[0], hi[0], init[0]),
+            self.model.var(lo[1], hi[1], init[1]),
+            self.model.var(lo[2], hi[2], init[2]),
+        ]
+    }
+
+    fn fix3(&mut self, v: Var3, value: [f64; 3]) {
+        for k in 0..3 {
+            let i = v[k].index();
+            self.model.lower[i] = value[k];
+            self.model.upper[i] = value[k];
+            self.model.initial[i] = value[k];
+        }
+    }
+
+    fn eq3(&mut self, a: Vec3, b: Vec3, family: Family) {
+        for (x, y) in a.into_iter().zip(b) {
+            self.model.eq(x - y, fam(family));
+        }
+    }
+
+    /// Adds the variables and per-knot constraints of knot `t` with modes
+    /// `modes`, warm-started from `guess` (which must have rotations).
+    pub fn add_knot(&mut self, t: usize, modes: &StepModes, guess: &KnotState) -> usize {
+        let s = self.s;
+        let robot = &s.robot;
+        let (l_n, b_n) = (s.units.count, s.boxes.len());
+        let fmax = s.limits.force_max;
+        let tmax = s.limits.latch_moment_max;
+        let mut kv = KnotVars {
+            t,
+            ..KnotVars::default()
+        };
+        for b in 0..b_n {
+            let p = self.point_var3(guess.box_position[b]);
+            kv.box_position.push(p);
+            kv.box_velocity.push(None);
+            kv.box_arrival.push(None);
+        }
+        // Units: points and owned rotation vectors.
+        let mut owned: Vec<(usize, Var3)> = Vec::new(); // (unit, vector needing ‖·‖ = 1)
+        let mut orth: Vec<(Var3, Var3)> = Vec::new();
+        for l in 0..l_n {
+            let pts: [Var3; FRAMES] = std::array::from_fn(|_| [Var(0); 3]);
+            let mut pts = pts;
+            for (j, p) in pts.iter_mut().enumerate() {
+                *p = self.point_var3(guess.points[l][j]);
+            }
+            let mut x = [[Var(0); 3]; LINKS];
+            let mut z = [[Var(0); 3]; LINKS];
+            for k in 0..LINKS {
+                if k == 0 {
+                    x[0] = self.var3(-1.0, 1.0, guess.axes[l][0]);
+                    z[0] = self.var3(-1.0, 1.0, guess.bends[l][0]);
+                    owned.push((l, x[0]));
+                    owned.push((l, z[0]));
+                } else if robot.joint_axes[k - 1] == JointAxis::Twist && (k == 1 || k == LINKS - 1) {
+                    // A twist next to a latch is indistinguishable from the
+                    // latch's free rotation about its axis: the end link shares
+                    // the whole frame of its neighbour (gauge fixed; joint 1 /
+                    // 6 angles are recovered afterwards).
+                    x[k] = x[k - 1];
+                    z[k] = z[k - 1];
+                } else if robot.joint_axes[k - 1] == JointAxis::Twist {
+                    x[k] = x[k - 1];
+                    z[k] = self.var3(-1.0, 1.0, guess.bends[l][k]);
+                    owned.push((l, z[k]));
+                } else {
+                    z[k] = z[k - 1];
+                    x[k] = self.var3(-1.0, 1.0, guess.axes[l][k]);
+                    owned.push((l, x[k]));
+                }
+                if !orth.contains(&(x[k], z[k])) {
+                    orth.push((x[k], z[k]));
+                }
+            }
+            for k in 0..LINKS {
+                // p[k+1] = p[k] + ℓ_k x_k
+                let len = robot.link_lengths[k];
+                for c in 0..3 {
+                    self.model.eq(pts[k + 1][c] - pts[k][c] - len * x[k][c], fam(Family::Kinematics));
+                }
+            }
+            kv.points.push(pts);
+            kv.axes.push(x);
+            kv.bends.push(z);
+        }
+        // Latching.
+        let mut tied: Vec<Var3> = Vec::new();
+        let end_sign = |e: End| if e == End::Base { -1.0 } else { 1.0 };
+        for &(l, e, w) in &modes.wall {
+            let a = &s.anchors[w];
+            self.fix3(kv.points[l][e.frame()], a.position);
+            // outward(e) = sign(e)·x_end = −n  ⇒  x_end = −sign(e)·n.
+            let sg = end_sign(e);
+            let xe = kv.axes[l][e.link()];
+            self.fix3(xe, [-sg * a.normal[0], -sg * a.normal[1], -sg * a.normal[2]]);
+        }
+        for &(l, e, b, face, kind) in &modes.box_anchor {
+            let o = face_offset(s.boxes[b].size, face);
+            let n = FACE_NORMALS[face];
+            let pe = vec3(kv.points[l][e.frame()]);
+            let pb = vec3(kv.box_position[b]);
+            let target = [pb[0].clone() + o[0], pb[1].clone() + o[1], pb[2].clone() + o[2]];
+            self.eq3(pe, target, Family::Latching);
+            let sg = end_sign(e);
+            let xe = kv.axes[l][e.link()];
+            self.fix3(xe, [-sg * n[0], -sg * n[1], -sg * n[2]]);
+            let f = self.var3(-fmax, fmax, *guess.forces.get(&(b, face, l)).unwrap_or(&[0.0; 3]));
+            kv.forces.insert((b, face, l), f);
+            if kind == ContactKind::Arm {
+                let tau = self.var3(-tmax, tmax, *guess.latch_moments.get(&(b, face)).unwrap_or(&[0.0; 3]));
+                kv.latch_moments.insert((b, face), tau);
+            }
+        }
+        for c in &modes.chains {
+            let (pa, pb) = (kv.points[c.leader][c.leader_end.frame()], kv.points[c.follower][c.follower_end.frame()]);
+            self.eq3(vec3(pb), vec3(pa), Family::Latching);
+            // s_L·x_L = −s_F·x_F  ⇒  x_F = −s_L·s_F·x_L; the follower's vector is tied.
+            let xl = kv.axes[c.leader][c.leader_end.link()];
+            let xf = kv.axes[c.follower][c.follower_end.link()];
+            let k = -end_sign(c.leader_end) * end_sign(c.follower_end);
+            for i in 0..3 {
+                self.model.eq(xf[i] - k * xl[i], fam(Family::Latching));
+            }
+            tied.push(xf);
+        }
+        for (_, v) in &owned {
+            if tied.contains(v) {
+                continue;
+            }
+            let e = dot3(&vec3(*v), &vec3(*v)) - 1.0;
+            self.model.eq(e, fam(Family::Kinematics));
+        }
+        for (xv, zv) in &orth {
+            self.model.eq(dot3(&vec3(*xv), &vec3(*zv)), fam(Family::Kinematics));
+        }
+        self.regions_and_contacts(t, modes, &kv);
+        self.collision(modes, &mut kv, guess);
+        self.forces_and_moments(modes, &kv);
+        self.prev_box_modes = Some(modes.box_modes.clone());
+        self.knots.push(kv);
+        self.knots.len() - 1
+    }
+
+    fn regions_and_contacts(&mut self, t: usize, modes: &StepModes, kv: &KnotVars) {
+        let s = self.s;
+        for (b, spec) in s.boxes.iter().enumerate() {
+            let half = [spec.size[0] / 2.0, spec.size[1] / 2.0, spec.size[2] / 2.0];
+            let p = vec3(kv.box_position[b]);
+            if t == 0 {
+                self.fix3(kv.box_position[b], spec.start);
+            }
+            let r = modes.box_regions[b];
+            for f in self.world.regions[r].shrunk_facets(half) {
+                self.model.le(dot3(&const3(f.normal), &p) - f.offset, fam(Family::Regions));
+            }
+            let rested_before = self.coupled
+                && self.prev_box_modes.as_ref().is_some_and(|m| m[b] == BoxMode::Stable);
+            if modes.box_modes[b] == BoxMode::Stable && !rested_before {
+                if let Some(z) = self.world.floors[r] {
+                    self.model.eq(p[2].clone() - (z + half[2]), fam(Family::Regions));
+                }
+            }
+            if t + 1 == s.horizon && spec.goal.required {
+                for f in self.world.goals[b].shrunk_facets(half) {
+                    self.model.le(dot3(&const3(f.normal), &p) - f.offset, fam(Family::Goal));
+                }
+            }
+        }
+        for l in 0..s.units.count {
+            for j in 0..FRAMES {
+                let p = vec3(kv.points[l][j]);
+                let r = modes.point_regions[l][j];
+                for f in &self.world.regions[r].facets {
+                    self.model.le(dot3(&const3(f.normal), &p) - f.offset, fam(Family::Regions));
+                }
+                if t == 0 {
+                    for f in &self.world.start_region.facets {
+                        self.model.le(dot3(&const3(f.normal), &p) - f.offset, fam(Family::Regions));
+                    }
+                }
+            }
+            let mut on_floor = modes.ground_contact[l];
+            if modes.unit_modes[l] == UnitMode::Free {
+                on_floor[0] = true;
+            }
+            for e in End::BOTH {
+                if on_floor[e.index()] {
+                    let j = e.frame();
+                    if let Some(z) = self.world.floors[modes.point_regions[l][j]] {
+                        self.model.eq(Expr::from(kv.points[l][j][2]) - z, fam(Family::Regions));
+                    }
+                }
+            }
+        }
+    }
+
+    /// Separating planes aᵀx = b with aᵀa ≥ 0.5 between every pair of units
+    /// and between every unit and every box.
+    fn collision(&mut self, _modes: &StepModes, kv: &mut KnotVars, guess: &KnotState) {
+        let s = self.s;
+        let (l_n, b_n) = (s.units.count, s.boxes.len());
+        let mut pairs = Vec::new();
+        for l1 in 0..l_n {
+            for l2 in l1 + 1..l_n {
+                pairs.push((Body::Unit(l1), Body::Unit(l2)));
+            }
+            for b in 0..b_n {
+                pairs.push((Body::Box(b), Body::Unit(l1)));
+            }
+        }
+        for (first, second) in pairs {
+            let pts_of = |body: Body, state: &KnotState| -> Vec<[f64; 3]> {
+                match body {
+                    Body::Unit(l) => state.points[l].to_vec(),
+                    Body::Box(b) => corner_offsets(s.boxes[b].size)
+                        .iter()
+                        .map(|c| {
+                            let p = state.box_position[b];
+                            [p[0] + c[0], p[1] + c[1], p[2] + c[2]]
+                        })
+                        .collect(),
+                }
+            };
+            let (a0, b0) = guess.planes.get(&(first, second)).copied().unwrap_or_else(|| {
+                let c = |v: Vec<[f64; 3]>| {
+                    let n = v.len() as f64;
+                    v.iter().fold([0.0; 3], |acc, p| [acc[0] + p[0] / n, acc[1] + p[1] / n, acc[2] + p[2] / n])
+                };
+                let (c1, c2) = (c(pts_of(first, guess)), c(pts_of(second, guess)));
+                let a = normalize_or(sub(c2, c1), [1.0, 0.0, 0.0]);
+                let mid = [(c1[0] + c2[0]) / 2.0, (c1[1] + c2[1]) / 2.0, (c1[2] + c2[2]) / 2.0];
+                (a, dot(a, mid))
+            });
+            let a = self.var3(-10.0, 10.0, a0);
+            let span = self.world.extent() * 20.0 + 10.0;
+            let bv = self.model.var(-span, span, b0);
+            let av = vec3(a);
+            let body_points = |body: Body, kv: &KnotVars| -> Vec<Vec3> {
+                match body {
+                    Body::Unit(l) => kv.points[l].iter().map(|p| vec3(*p)).collect(),
+                    Body::Box(b) => corner_offsets(s.boxes[b].size)
+                        .iter()
+                        .map(|c| {
+                            let p = vec3(kv.box_position[b]);
+                            [p[0].clone() + c[0], p[1].clone() + c[1], p[2].clone() + c[2]]
+                        })
+                        .collect(),
+                }
+            };
+            for p in body_points(first, kv) {
+                self.model.le(dot3(&av, &p) - bv, fam(Family::Collision));
+            }
+            for p in body_points(second, kv) {
+                self.model.ge(dot3(&av, &p) - bv, fam(Family::Collision));
+            }
+            self.model.ge(dot3(&av, &av) - 0.5, fam(Family::Collision));
+            kv.planes.insert((first, second), (a, bv));
+        }
+    }
+
+    /// ‖f‖ ≤ f_max, ‖τ‖ ≤ τ_max, friction cones of standing legs (swinging
+    /// legs carry no force), and the moment balance of every held box:
+    /// Σ_arms (o_s × f + τ) + Σ_legs (p_foot − p_B) × f = 0.
+    fn forces_and_moments(&mut self, modes: &StepModes, kv: &KnotVars) {
+        let s = self.s;
+        let fmax = s.limits.force_max;
+        let tmax = s.limits.latch_moment_max;
+        let mu = s.limits.friction;
+        for b in 0..s.boxes.len() {
+            let mut moment: Vec3 = [Expr::zero(), Expr::zero(), Expr::zero()];
+            let mut any = false;
+            for face in 0..BOX_FACES {
+                let Some((l, e, kind)) = modes.holder(b, face) else { continue };
+                let f = kv.forces[&(b, face, l)];
+                let fv = vec3(f);
+                any = true;
+                self.model.le(dot3(&fv, &fv) - fmax * fmax, fam(Family::Forces));
+                match kind {
+                    ContactKind::Arm => {
+                        let tau = kv.latch_moments[&(b, face)];
+                        let tv = vec3(tau);
+                        self.model.le(dot3(&tv, &tv) - tmax * tmax, fam(Family::Forces));
+                        let o = const3(face_offset(s.boxes[b].size, face));
+                        let m = cross3(&o, &fv);
+                        for k in 0..3 {
+                            moment[k] += m[k].clone() + tau[k];
+                        }
+                    }
+                    ContactKind::Leg => {
+                        let (fu, fe) = modes.foot(l, e);
+                        let standing = modes.ground_contact[fu][fe.index()];
+                        if !standing {
+                            self.fix3(f, [0.0; 3]);
+                            continue;
+                        }
+                        // f_z ≥ 0 and f_x² + f_y² ≤ μ² f_z².
+                        self.model.ge(Expr::from(f[2]), fam(Family::Forces));
+                        let cone = Expr::product(f[0], f[0], 1.0) + Expr::product(f[1], f[1], 1.0)
+                            - Expr::product(f[2], f[2], mu * mu);
+                        self.model.le(cone, fam(Family::Forces));
+                        let pf = vec3(kv.points[fu][fe.frame()]);
+                        let pb = vec3(kv.box_position[b]);
+                        let r = [pf[0].clone() - pb[0].clone(), pf[1].clone() - pb[1].clone(), pf[2].clone() - pb[2].clone()];
+                        let m = cross3(&r, &fv);
+                        for k in 0..3 {
+                            moment[k] += m[k].clone();
+                        }
+                    }
+                }
+            }
+            if any {
+                for m in moment {
+                    self.model.eq(m, fam(Family::Moments));
+                }
+            }
+        }
+    }
+
+    /// Polish couplings across knots (requires every knot 0..T−1 added in order):
+    /// box dynamics with explicit integration, point and ground speed limits.
+    pub fn add_couplings(&mut self, modes: &[StepModes], guess_velocity: &[Vec<[f64; 3]>]) {
+        let s = self.s;
+        let dt = s.step_durations();
+        let g = s.limits.gravity;
+        let t_n = self.knots.len();
+        let vmax = s.limits.point_speed + g * dt.iter().sum::<f64>() + 1.0;
+        for t in 0..t_n {
+            for b in 0..s.boxes.len() {
+                let v = self.var3(-vmax, vmax, guess_velocity[t][b]);
+                if t == 0 || modes[t].box_modes[b] == BoxMode::Stable {
+                    self.fix3(v, [0.0; 3]);
+                }
+                self.knots[t].box_velocity[b] = Some(v);
+                if t > 0 {
+                    let a = self.var3(-vmax, vmax, guess_velocity[t][b]);
+                    self.knots[t].box_arrival[b] = Some(a);
+                    if modes[t].box_modes[b] != BoxMode::Stable {
+                        self.eq3(vec3(v), vec3(a), Family::Dynamics);
+                    }
+                }
+            }
+        }
+        for t in 0..t_n.saturating_sub(1) {
+            for (b, spec) in s.boxes.iter().enumerate() {
+                let (k0, k1) = (&self.knots[t], &self.knots[t + 1]);
+                let v0 = k0.box_velocity[b].expect("set");
+                let a1 = k1.box_arrival[b].expect("set");
+                let (p0, p1) = (k0.box_position[b], k1.box_position[b]);
+                let forces: Vec<Var3> = k0.forces.iter().filter(|((bb, _, _), _)| *bb == b).map(|(_, v)| *v).collect();
+                let stable = modes[t].box_modes[b] == BoxMode::Stable;
+                for k in 0..3 {
+                    let mut e = Expr::from(a1[k]) - v0[k];
+                    for f in &forces {
+                        e -= (dt[t] / spec.mass) * f[k];
+                    }
+                    if k == 2 && !stable {
+                        e += Expr::constant(g * dt[t]);
+                    }
+                    self.model.eq(e, fam(Family::Dynamics));
+                    self.model.eq(p1[k] - p0[k] - (0.5 * dt[t]) * (v0[k] + a1[k]), fam(Family::Dynamics));
+                }
+            }
+            for l in 0..s.units.count {
+                let vp = s.limits.point_speed * dt[t];
+                for j in 0..FRAMES {
+                    let (a, b) = (self.knots[t].points[l][j], self.knots[t + 1].points[l][j]);
+                    let d: Vec3 = std::array::from_fn(|k| b[k] - a[k]);
+                    self.model.le(dot3(&d, &d) - vp * vp, fam(Family::Speed));
+                }
+                if modes[t].unit_modes[l] == UnitMode::Free && modes[t + 1].unit_modes[l] == UnitMode::Free {
+                    let vg = s.limits.ground_speed * dt[t];
+                    let (a, b) = (self.knots[t].points[l][0], self.knots[t + 1].points[l][0]);
+                    let d: Vec3 = std::array::from_fn(|k| b[k] - a[k]);
+                    self.model.le(dot3(&d, &d) - vg * vg, fam(Family::Speed));
+                }
+            }
+        }
+    }
+
+    /// Adds Σ w·(x − target)² to the objective.
+    pub fn track(&mut self, v: Var, target: f64, weight: f64) {
+        self.model.minimize(Expr::product(v, v, weight) - (2.0 * weight * target) * v + weight * target * target);
+    }
+
+    /// Adds the proximal term ε·‖x − x₀‖² over every variable (regularises
+    /// directions the objective leaves free, e.g. the twist of an end link).
+    pub fn add_proximal(&mut self) {
+        let eps = self.proximal;
+        if eps <= 0.0 {
+            return;
+        }
+        for i in 0..self.model.len() {
+            let x0 = self.model.initial[i];
+            self.track(Var(i as u32), x0, eps);
+        }
+    }
+}

@@ -1,0 +1,210 @@
+//! plan.json: the self-contained, versioned result of a planning run
+//! (schema documented in docs/plan-format.md).
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use crate::admm::IterationReport;
+use crate::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
+use crate::scenario::Scenario;
+
+/// Version of the plan.json schema.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// A plan: every knot's modes, connections, box states, unit frames and
+/// contact forces, with the scenario it was planned for and the run report.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Plan {
+    /// Schema version ([`SCHEMA_VERSION`]).
+    pub schema_version: u32,
+    /// Version of limms that wrote it.
+    pub limms_version: String,
+    /// `false` when the run was interrupted and this is the best plan so far.
+    pub complete: bool,
+    /// The scenario (with every default filled in) the plan was made for.
+    pub scenario: Scenario,
+    /// One entry per knot.
+    pub steps: Vec<Step>,
+    /// ADMM history.
+    pub admm: AdmmSection,
+    /// Polish report.
+    pub polish: PolishSection,
+    /// Sizes and timings.
+    pub stats: Stats,
+    /// Result of the independent checker on this plan.
+    pub check: CheckReport,
+}
+
+/// One knot of the plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Step {
+    /// Knot index t.
+    pub index: usize,
+    /// Time of the knot, s.
+    pub time: f64,
+    /// Duration of the step to the next knot, s (`null` at the last knot).
+    pub dt: Option<f64>,
+    /// State of every box.
+    pub boxes: Vec<BoxState>,
+    /// State of every unit.
+    pub units: Vec<UnitState>,
+    /// Contact forces acting on boxes during the step that starts here.
+    pub forces: Vec<ContactForce>,
+}
+
+/// A box at one knot.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BoxState {
+    /// Centre p_B, m.
+    pub position: [f64; 3],
+    /// Velocity at the knot (after a landing), m/s.
+    pub velocity: [f64; 3],
+    /// Mode.
+    pub mode: BoxMode,
+    /// Name of the region containing the whole box.
+    pub region: String,
+}
+
+/// A unit at one knot.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UnitState {
+    /// Mode.
+    pub mode: UnitMode,
+    /// The 8 frames: 0 base latch, 1..6 joints, 7 tip latch.
+    pub frames: Vec<Frame>,
+    /// Latched ends.
+    pub connections: Vec<Connection>,
+    /// Ends standing on a floor (a free unit's base; a leg's foot).
+    pub ground_contact: Vec<EndName>,
+}
+
+/// A frame: origin and orientation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Frame {
+    /// Origin, m.
+    pub position: [f64; 3],
+    /// Rotation matrix, rows. Columns are the link axis x, y = z × x, and the
+    /// bend axis z of link j (frame 7 carries link 6's orientation).
+    pub rotation: [[f64; 3]; 3],
+}
+
+/// A latched end.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Connection {
+    /// Which end of the unit.
+    pub end: EndName,
+    /// What it is latched to.
+    pub to: Target,
+}
+
+/// A contact force on a box through one of its anchors.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactForce {
+    /// Box index.
+    #[serde(rename = "box")]
+    pub box_index: usize,
+    /// Face (anchor) index.
+    pub face: usize,
+    /// Unit latched there.
+    pub unit: usize,
+    /// Arm or leg.
+    pub kind: ContactKind,
+    /// Force on the box, N.
+    pub force: [f64; 3],
+    /// Moment the latch transmits to the box (arms), N·m.
+    pub latch_moment: Option<[f64; 3]>,
+}
+
+/// ADMM history.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AdmmSection {
+    /// Per-iteration residuals and timings.
+    pub iterations: Vec<IterationReport>,
+    /// Whether the residual threshold was reached.
+    pub converged: bool,
+}
+
+/// Polish report.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PolishSection {
+    /// Solver status.
+    pub status: String,
+    /// Largest constraint violation at the ADMM iterate.
+    pub max_violation_before: f64,
+    /// Largest constraint violation after polish.
+    pub max_violation_after: f64,
+    /// Per family, before.
+    pub violation_before: BTreeMap<String, f64>,
+    /// Per family, after.
+    pub violation_after: BTreeMap<String, f64>,
+    /// Solver iterations.
+    pub iterations: usize,
+}
+
+/// Sizes and timings of the run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Stats {
+    /// MIP solver.
+    pub mip_solver: String,
+    /// NLP solver.
+    pub nlp_solver: String,
+    /// Continuous MIP columns.
+    pub mip_continuous: usize,
+    /// Binary MIP columns.
+    pub mip_binary: usize,
+    /// MIP rows.
+    pub mip_rows: usize,
+    /// Free variables of the polish NLP.
+    pub nlp_variables: usize,
+    /// Equality rows of the polish NLP.
+    pub nlp_equalities: usize,
+    /// Inequality rows of the polish NLP.
+    pub nlp_inequalities: usize,
+    /// Total MIP seconds.
+    pub mip_seconds: f64,
+    /// Total per-knot NLP seconds.
+    pub nlp_seconds: f64,
+    /// Polish seconds.
+    pub polish_seconds: f64,
+    /// End-to-end seconds.
+    pub total_seconds: f64,
+}
+
+/// The checker's verdict on one constraint family.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FamilyCheck {
+    /// Family name.
+    pub family: String,
+    /// Largest violation, SI units (0 when it holds exactly).
+    pub max_violation: f64,
+    /// Where the largest violation is (knot, unit, …).
+    pub worst: String,
+    /// Whether the family holds within the tolerance.
+    pub passed: bool,
+}
+
+/// The checker's verdict on a plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CheckReport {
+    /// Every family passed.
+    pub passed: bool,
+    /// Largest violation over all families.
+    pub max_violation: f64,
+    /// Tolerance used.
+    pub tolerance: f64,
+    /// Per family.
+    pub families: Vec<FamilyCheck>,
+}

@@ -1,0 +1,217 @@
+//! The pipeline: scenario → MIP + per-knot NLPs → ADMM → polish → plan,
+//! verified by the independent checker.
+
+use std::collections::BTreeMap;
+use std::sync::atomic::AtomicBool;
+
+use crate::admm::{self, AdmmOutcome, AdmmSettings, IterationReport};
+use crate::formulation::mip::MipFormulation;
+use crate::formulation::nlp::KnotState;
+use crate::formulation::{ContactKind, EndName, Family, StepModes};
+use crate::model::{World, LINKS};
+use crate::output::plan::{
+    AdmmSection, BoxState, Connection, ContactForce, Frame, Plan, PolishSection, Stats, Step, UnitState,
+    SCHEMA_VERSION,
+};
+use crate::polish::{self, PolishOutcome};
+use crate::scenario::Scenario;
+use crate::solve::{MipSolverChoice, NlpSettings};
+use crate::Result;
+
+/// Settings of a planning run, with documented defaults.
+#[derive(Debug, Clone)]
+pub struct PlanSettings {
+    /// ADMM settings (15 iterations, ρ = 1.3, W⁰ = 1, tolerance 1 mm).
+    pub admm: AdmmSettings,
+    /// Polish NLP settings (60 s, tolerance 1e-8).
+    pub polish: NlpSettings,
+    /// MIP solver (default HiGHS).
+    pub mip_solver: MipSolverChoice,
+    /// Checker tolerance in SI units (default 1e-6).
+    pub check_tolerance: f64,
+}
+
+impl Default for PlanSettings {
+    fn default() -> Self {
+        PlanSettings {
+            admm: AdmmSettings::default(),
+            polish: polish::default_settings(),
+            mip_solver: MipSolverChoice::Highs,
+            check_tolerance: 1e-6,
+        }
+    }
+}
+
+/// Plans a scenario end to end. `stop` ends ADMM early (Ctrl-C); the plan is
+/// then marked incomplete. `progress` sees every ADMM iteration.
+pub fn plan(
+    s: &Scenario,
+    settings: &PlanSettings,
+    stop: &AtomicBool,
+    progress: &mut dyn FnMut(&IterationReport),
+) -> Result<Plan> {
+    let clock = std::time::Instant::now();
+    crate::precheck::precheck(s)?;
+    let world = World::new(s);
+    let mut mip = MipFormulation::new(s, &world);
+    let (mip_continuous, mip_binary, mip_rows) = (
+        mip.model.columns.len() - mip.model.integer_count(),
+        mip.model.integer_count(),
+        mip.model.rows.len(),
+    );
+    let mip_backend = settings.mip_solver.backend();
+    let nlp_backend = crate::solve::ripopt::Ripopt;
+    let outcome = admm::run(s, &world, &mut mip, mip_backend.as_ref(), &nlp_backend, &settings.admm, stop, progress)?;
+    let interrupted = stop.load(std::sync::atomic::Ordering::SeqCst);
+    let pol = polish::polish(s, &world, &outcome, &nlp_backend, &settings.polish);
+    let mut plan = assemble(s, &world, &outcome, &pol, !interrupted);
+    plan.stats = Stats {
+        mip_solver: mip_backend.name().into(),
+        nlp_solver: "ripopt".into(),
+        mip_continuous,
+        mip_binary,
+        mip_rows,
+        nlp_variables: pol.size.0,
+        nlp_equalities: pol.size.1,
+        nlp_inequalities: pol.size.2,
+        mip_seconds: outcome.mip_seconds,
+        nlp_seconds: outcome.nlp_seconds,
+        polish_seconds: pol.seconds,
+        total_seconds: clock.elapsed().as_secs_f64(),
+    };
+    plan.check = crate::check::check_plan(&plan, settings.check_tolerance);
+    Ok(plan)
+}
+
+fn family_map(v: &[f64]) -> BTreeMap<String, f64> {
+    Family::ALL
+        .iter()
+        .zip(v)
+        .map(|(f, x)| {
+            let name = serde_json::to_value(f).ok().and_then(|j| j.as_str().map(String::from)).unwrap_or_default();
+            (name, *x)
+        })
+        .collect()
+}
+
+fn frames_of(state: &KnotState, l: usize) -> Vec<Frame> {
+    (0..crate::model::FRAMES)
+        .map(|j| {
+            let k = j.min(LINKS - 1);
+            let x = state.axes[l][k];
+            let z = state.bends[l][k];
+            let y = [z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]];
+            Frame {
+                position: state.points[l][j],
+                rotation: [[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]],
+            }
+        })
+        .collect()
+}
+
+fn connections_of(modes: &StepModes, l: usize) -> Vec<Connection> {
+    crate::model::End::BOTH
+        .iter()
+        .filter_map(|&e| modes.target(l, e).map(|to| Connection { end: e.into(), to }))
+        .collect()
+}
+
+/// Builds the plan from the ADMM modes and the polished states.
+fn assemble(s: &Scenario, world: &World, admm: &AdmmOutcome, pol: &PolishOutcome, complete: bool) -> Plan {
+    let dt = s.step_durations();
+    let mut time = 0.0;
+    let mut steps = Vec::new();
+    for (t, modes) in admm.modes.iter().enumerate() {
+        let st = &pol.states[t];
+        let boxes = (0..s.boxes.len())
+            .map(|b| BoxState {
+                position: st.box_position[b],
+                velocity: st.box_velocity[b],
+                mode: modes.box_modes[b],
+                region: s.regions[modes.box_regions[b]].name.clone(),
+            })
+            .collect();
+        let units = (0..s.units.count)
+            .map(|l| {
+                let mut contact: Vec<EndName> = Vec::new();
+                if modes.ground_contact[l][0] || modes.unit_modes[l] == crate::formulation::UnitMode::Free {
+                    contact.push(EndName::Base);
+                }
+                if modes.ground_contact[l][1] {
+                    contact.push(EndName::Tip);
+                }
+                UnitState {
+                    mode: modes.unit_modes[l],
+                    frames: frames_of(st, l),
+                    connections: connections_of(modes, l),
+                    ground_contact: contact,
+                }
+            })
+            .collect();
+        let forces = modes
+            .box_anchor
+            .iter()
+            .map(|&(l, _e, b, face, kind)| ContactForce {
+                box_index: b,
+                face,
+                unit: l,
+                kind,
+                force: st.forces.get(&(b, face, l)).copied().unwrap_or([0.0; 3]),
+                latch_moment: match kind {
+                    ContactKind::Arm => Some(st.latch_moments.get(&(b, face)).copied().unwrap_or([0.0; 3])),
+                    ContactKind::Leg => None,
+                },
+            })
+            .collect();
+        steps.push(Step {
+            index: t,
+            time,
+            dt: dt.get(t).copied(),
+            boxes,
+            units,
+            forces,
+        });
+        time += dt.get(t).copied().unwrap_or(0.0);
+    }
+    let _ = world;
+    let max = |v: &[f64]| v.iter().cloned().fold(0.0, f64::max);
+    Plan {
+        schema_version: SCHEMA_VERSION,
+        limms_version: env!("CARGO_PKG_VERSION").into(),
+        complete,
+        scenario: s.clone(),
+        steps,
+        admm: AdmmSection {
+            iterations: admm.history.clone(),
+            converged: admm.converged,
+        },
+        polish: PolishSection {
+            status: format!("{:?}", pol.status).to_lowercase(),
+            max_violation_before: max(&pol.violation_before),
+            max_violation_after: max(&pol.violation_after),
+            violation_before: family_map(&pol.violation_before),
+            violation_after: family_map(&pol.violation_after),
+            iterations: pol.iterations,
+        },
+        stats: Stats {
+            mip_solver: String::new(),
+            nlp_solver: String::new(),
+            mip_continuous: 0,
+            mip_binary: 0,
+            mip_rows: 0,
+            nlp_variables: 0,
+            nlp_equalities: 0,
+            nlp_inequalities: 0,
+            mip_seconds: 0.0,
+            nlp_seconds: 0.0,
+            polish_seconds: 0.0,
+            total_seconds: 0.0,
+        },
+        check: crate::output::plan::CheckReport {
+            passed: false,
+            max_violation: f64::NAN,
+            tolerance: 0.0,
+            families: Vec::new(),
+        },
+    }
+}
