@@ -125,6 +125,8 @@ pub struct AdmmOutcome {
     pub mip_box_position: Vec<Vec<[f64; 3]>>,
     /// The last MIP's values of every knot (box states, points, forces).
     pub mip_states: Vec<KnotState>,
+    /// Box velocities arriving at every knot from the last MIP `[t][b]`.
+    pub box_arrival: Vec<Vec<[f64; 3]>>,
     /// Per-iteration report.
     pub history: Vec<IterationReport>,
     /// Total MIP seconds.
@@ -473,8 +475,12 @@ pub fn run(
         .map(|t| (0..s.boxes.len()).map(|b| v3(&v.box_position[b][t])).collect())
         .collect();
     let mip_states = (0..mip.horizon).map(|t| mip_state(mip, s, &last_x, t)).collect();
+    let box_arrival = (0..mip.horizon)
+        .map(|t| (0..s.boxes.len()).map(|b| v3(&v.box_arrival[b][t])).collect())
+        .collect();
     Ok(AdmmOutcome {
         mip_states,
+        box_arrival,
         mip_solution: last_x,
         modes,
         states,

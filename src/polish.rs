@@ -61,7 +61,7 @@ pub fn polish(
         guess.latch_moments = admm.mip_states[t].latch_moments.clone();
         nb.add_knot(t, modes, &guess);
     }
-    nb.add_couplings(&admm.modes, &admm.box_velocity);
+    nb.add_couplings(&admm.modes, &admm.box_velocity, &admm.box_arrival);
     // Stay close to the ADMM iterate: points from the NLPs, boxes from the MIP.
     for t in 0..admm.modes.len() {
         let kv = nb.knots[t].clone();

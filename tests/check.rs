@@ -933,6 +933,7 @@ fn random_mutations_never_panic() {
         serde_json::to_value(plan_a()).unwrap(),
         serde_json::to_value(plan_hold3("")).unwrap(),
         serde_json::to_value(plan_two_units(0.74)).unwrap(),
+        serde_json::to_value(plan_quadruped()).unwrap(),
     ];
     let mut checked = 0;
     let mut failed_structure = 0;
@@ -1041,4 +1042,217 @@ fn overlap_depth_matches_brute_force_hull() {
         }
     }
     assert!(overlapping > 50 && overlapping < 290, "{overlapping}");
+}
+
+// ---- legs ------------------------------------------------------------------
+
+/// Fixture D: a quadruped standing still at knot 1. Box (0.3 m, 0.5 kg)
+/// starts at (1, 0, 0.15); at knot 1 it is a quadruped body at (1, 0, 0.43).
+/// Unit s holds face s (n_s = +x, −x, +y, −y) with its tip: links 5–6
+/// (0.074 + 0.05 = 0.124 m) run horizontally along −n_s into the face, links
+/// 0–4 (0.862 m) rise from the foot at z = 0 to frame 5 at z = 0.43, so their
+/// horizontal run is 0.862·√(1 − (0.43/0.862)²) and the foot is
+/// r = 0.15 + 0.124 + that from the box centre. One bend, at joint 5, about
+/// b = ẑ × n_s. Leg forces (0, 0, m·g/4) = (0, 0, 1.22625) N: their moments
+/// r·F·(n_s × ẑ) cancel in opposite pairs.
+fn plan_quadruped() -> Plan {
+    let text = r#"
+name = "quadruped-fixture"
+horizon = 2
+dt = 1.0
+
+[[regions]]
+name = "floor"
+kind = "ground"
+min = [-1.0, -2.0, 0.0]
+max = [3.0, 2.0, 2.5]
+
+[[boxes]]
+name = "box"
+mass = 0.5
+start = [1.0, 0.0, 0.15]
+
+[boxes.goal]
+min = [0.5, -0.5, 0.0]
+max = [1.5, 0.5, 1.0]
+
+[units]
+count = 4
+
+[units.start_region]
+min = [-1.0, -2.0, 0.0]
+max = [3.0, -1.2, 0.5]
+"#;
+    let s = Scenario::from_toml(text, "fixture-d").unwrap();
+    let pb = [1.0, 0.0, 0.43];
+    let a = arc();
+    let normals = [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]];
+    let legs: Vec<UnitState> = normals
+        .iter()
+        .enumerate()
+        .map(|(face, n)| {
+            let f = [pb[0] + 0.15 * n[0], pb[1] + 0.15 * n[1], pb[2]];
+            let p5 = [f[0] + 0.124 * n[0], f[1] + 0.124 * n[1], f[2]];
+            let run = (a[5] * a[5] - pb[2] * pb[2]).sqrt();
+            let foot = [p5[0] + run * n[0], p5[1] + run * n[1], 0.0];
+            let d1 = [(p5[0] - foot[0]) / a[5], (p5[1] - foot[1]) / a[5], (p5[2] - foot[2]) / a[5]];
+            let d2 = [-n[0], -n[1], 0.0];
+            let b = cross([0.0, 0.0, 1.0], *n);
+            let frames = (0..8)
+                .map(|j| {
+                    if j <= 5 {
+                        let p = [foot[0] + a[j] * d1[0], foot[1] + a[j] * d1[1], foot[2] + a[j] * d1[2]];
+                        Frame { position: p, rotation: rotation(if j <= 4 { d1 } else { d2 }, b) }
+                    } else {
+                        let d = a[j] - a[5];
+                        Frame { position: [p5[0] + d * d2[0], p5[1] + d * d2[1], p5[2]], rotation: rotation(d2, b) }
+                    }
+                })
+                .collect();
+            UnitState {
+                mode: UnitMode::Leg,
+                frames,
+                connections: vec![Connection {
+                    end: EndName::Tip,
+                    to: Target::BoxAnchor { box_index: 0, face, contact: ContactKind::Leg },
+                }],
+                ground_contact: vec![EndName::Base],
+            }
+        })
+        .collect();
+    let forces = (0..4)
+        .map(|face| ContactForce {
+            box_index: 0,
+            face,
+            unit: face,
+            kind: ContactKind::Leg,
+            force: [0.0, 0.0, MG / 4.0],
+            latch_moment: None,
+        })
+        .collect();
+    let k0 = Step {
+        index: 0,
+        time: 0.0,
+        dt: Some(1.0),
+        boxes: vec![box_at([1.0, 0.0, 0.15], BoxMode::Stable)],
+        units: (0..4).map(|l| free_unit(straight([0.0, -1.3 - 0.2 * l as f64, 0.0], X, Z))).collect(),
+        forces: Vec::new(),
+    };
+    let k1 = Step {
+        index: 1,
+        time: 1.0,
+        dt: None,
+        boxes: vec![box_at(pb, BoxMode::QuadrupedBody)],
+        units: legs,
+        forces,
+    };
+    envelope(s, vec![k0, k1])
+}
+
+const LEG_FAMILIES: [&str; 9] =
+    ["structure", "logic", "initial", "kinematics", "latching", "regions", "collision", "forces", "moments"];
+
+fn failed_among(p: &Plan) -> Vec<String> {
+    let r = check_plan(p, TOL);
+    r.families
+        .iter()
+        .filter(|f| !f.passed && LEG_FAMILIES.contains(&f.family.as_str()))
+        .map(|f| format!("{}: {} ({})", f.family, f.max_violation, f.worst))
+        .collect()
+}
+
+#[test]
+fn quadruped_fixture_holds_its_legs() {
+    let p = plan_quadruped();
+    // The box rose from the floor in one step without forces at knot 0, so
+    // `dynamics` fails by construction; everything about the legs holds.
+    assert_eq!(failed_among(&p), Vec::<String>::new());
+    let r = check_plan(&p, TOL);
+    assert!(failed(&r).contains(&"dynamics"));
+}
+
+#[test]
+fn leg_forces_friction_swing_and_moments() {
+    // Outward push of 1 N on every foot: moments still cancel, but
+    // 1 > μ·f_z = 0.6 · 1.22625 = 0.73575.
+    let mut p = plan_quadruped();
+    for (f, n) in p.steps[1].forces.iter_mut().zip([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]]) {
+        f.force[0] = n[0];
+        f.force[1] = n[1];
+    }
+    let bad = failed_among(&p);
+    assert_eq!(bad.len(), 1, "{bad:?}");
+    assert!(bad[0].starts_with("forces: 0.2642"), "{bad:?}");
+    // A foot in the air must carry no force.
+    let mut p = plan_quadruped();
+    p.steps[1].units[2].ground_contact.clear();
+    let bad = failed_among(&p);
+    assert!(bad.iter().any(|b| b.starts_with("forces: 1.22625") && b.contains("not on the ground")), "{bad:?}");
+    // Unequal legs: the moments no longer cancel.
+    let mut p = plan_quadruped();
+    p.steps[1].forces[0].force[2] = MG / 2.0;
+    p.steps[1].forces[1].force[2] = 0.0;
+    let bad = failed_among(&p);
+    assert_eq!(bad.len(), 1, "{bad:?}");
+    assert!(bad[0].starts_with("moments"), "{bad:?}");
+    // A leg has no latch moment.
+    let mut p = plan_quadruped();
+    p.steps[1].forces[3].latch_moment = Some([0.0, 0.1, 0.0]);
+    let bad = failed_among(&p);
+    assert!(bad.iter().any(|b| b.starts_with("forces")), "{bad:?}");
+}
+
+#[test]
+fn quadruped_needs_four_legs() {
+    let mut p = plan_quadruped();
+    p.steps[1].units[3].connections.clear();
+    p.steps[1].forces.truncate(3);
+    // Keep the moments balanced: ±x carry m·g/2 each, +y nothing.
+    p.steps[1].forces[0].force[2] = MG / 2.0;
+    p.steps[1].forces[1].force[2] = MG / 2.0;
+    p.steps[1].forces[2].force[2] = 0.0;
+    let bad = failed_among(&p);
+    assert!(bad.len() == 1 && bad[0].starts_with("logic"), "{bad:?}");
+    // Back to a complete body, but one leg listed as an arm contact.
+    let mut p = plan_quadruped();
+    p.steps[1].units[0].connections[0].to = Target::BoxAnchor { box_index: 0, face: 0, contact: ContactKind::Arm };
+    p.steps[1].forces[0].kind = ContactKind::Arm;
+    p.steps[1].forces[0].latch_moment = Some([0.0; 3]);
+    assert!(failed_among(&p).iter().any(|b| b.starts_with("logic")));
+}
+
+#[test]
+fn add_arm_chains() {
+    // Logic only (the poses of fixture C are not latched anywhere): unit 0 is
+    // an arm on the wall anchor, unit 1 an add_arm on its tip.
+    let chained = || {
+        let mut p = plan_two_units(1.3);
+        let st = &mut p.steps[1];
+        st.units[0].mode = UnitMode::Arm;
+        st.units[0].connections = vec![
+            Connection { end: EndName::Base, to: Target::WallAnchor { anchor: 0 } },
+            Connection { end: EndName::Tip, to: Target::Unit { unit: 1, end: EndName::Base } },
+        ];
+        st.units[1].mode = UnitMode::AddArm;
+        st.units[1].connections =
+            vec![Connection { end: EndName::Base, to: Target::Unit { unit: 0, end: EndName::Tip } }];
+        p
+    };
+    let logic = |p: &Plan| family(&check_plan(p, TOL), "logic").clone();
+    let ok = logic(&chained());
+    assert!(ok.passed, "{ok:?}");
+    // Listed on one side only.
+    let mut p = chained();
+    p.steps[1].units[1].connections.clear();
+    let l = logic(&p);
+    assert!(!l.passed && l.worst.contains("does not list the connection back"), "{l:?}");
+    // Two arms chained to each other.
+    let mut p = chained();
+    p.steps[1].units[1].mode = UnitMode::Arm;
+    let l = logic(&p);
+    assert!(!l.passed && l.worst.contains("not arm to arm"), "{l:?}");
+    // An add_arm chained to a leg-family unit.
+    let mut p = chained();
+    p.steps[1].units[0].mode = UnitMode::AddLeg;
+    assert!(!logic(&p).passed);
 }

@@ -111,14 +111,13 @@ impl MipFormulation {
             dt: s.step_durations(),
             horizon: s.horizon,
         };
-        let skip = std::env::var("LIMMS_SKIP").unwrap_or_default();
         b.variables();
-        if !skip.contains("logic") { b.logic(); }
-        if !skip.contains("regions") { b.regions(); }
-        if !skip.contains("kin") { b.kinematic_relaxations(); }
-        if !skip.contains("latch") { b.latching(); }
-        if !skip.contains("dyn") { b.forces_and_dynamics(); }
-        if !skip.contains("cont") { b.continuity(); }
+        b.logic();
+        b.regions();
+        b.kinematic_relaxations();
+        b.latching();
+        b.forces_and_dynamics();
+        b.continuity();
         b.initial_and_goal();
         MipFormulation {
             model: b.m,
@@ -600,20 +599,24 @@ impl Builder<'_> {
                 }
                 if t + 1 < t_n {
                     let step = self.dt[t];
+                    // Speeds use the inner polytope: a MIP motion then also
+                    // meets the exact (Euclidean) limits that polish enforces.
                     for j in 0..FRAMES {
                         let (a, b) = (self.v.point[l][t][j], self.v.point[l][t + 1][j]);
-                        for k in 0..3 {
-                            self.m.range(b[k] - a[k], -vp * step, vp * step);
+                        for d in directions() {
+                            let e = dot_var(*d, b) - dot_var(*d, a);
+                            self.m.range(e, -inner * vp * step, inner * vp * step);
                         }
                     }
                     // Free at t and t+1 ⇒ base moves at most ground_speed·Δt.
                     let (f0, f1) = (self.v.unit_mode[l][t][0], self.v.unit_mode[l][t + 1][0]);
                     let (a, b) = (self.v.point[l][t][0], self.v.point[l][t + 1][0]);
-                    for k in 0..3 {
+                    let mm = span[0].max(span[1]).max(span[2]) * 2.0;
+                    for d in directions() {
                         let both = Expr::from(f0) + f1 - 1.0;
-                        let mm = span[k];
-                        implies_le(&mut self.m, b[k] - a[k] - vg * step, both.clone(), mm);
-                        implies_le(&mut self.m, a[k] - b[k] - vg * step, both, mm);
+                        let e = dot_var(*d, b) - dot_var(*d, a);
+                        implies_le(&mut self.m, e.clone() - inner * vg * step, both.clone(), mm);
+                        implies_le(&mut self.m, -e - inner * vg * step, both, mm);
                     }
                 }
             }

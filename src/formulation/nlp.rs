@@ -364,6 +364,24 @@ impl<'a> NlpBuilder<'a> {
         self.knots.len() - 1
     }
 
+    /// Adds a·p ≤ b for each facet, skipping duplicates of facets already
+    /// added for this point and, with `on_floor`, the floor facet (implied by
+    /// the floor equality; both active at once would make the constraint
+    /// gradients dependent).
+    fn facet_rows(&mut self, p: &Vec3, facets: &[crate::model::Facet], on_floor: bool, seen: &mut Vec<crate::model::Facet>, family: Family) {
+        for f in facets {
+            if on_floor && f.normal[2] < -1.0 + 1e-9 {
+                continue;
+            }
+            let dup = seen.iter().any(|g| dot(g.normal, f.normal) > 1.0 - 1e-12 && (g.offset - f.offset).abs() < 1e-12);
+            if dup {
+                continue;
+            }
+            seen.push(*f);
+            self.model.le(dot3(&const3(f.normal), p) - f.offset, fam(family));
+        }
+    }
+
     fn regions_and_contacts(&mut self, t: usize, modes: &StepModes, kv: &KnotVars) {
         let s = self.s;
         for (b, spec) in s.boxes.iter().enumerate() {
@@ -373,45 +391,40 @@ impl<'a> NlpBuilder<'a> {
                 self.fix3(kv.box_position[b], spec.start);
             }
             let r = modes.box_regions[b];
-            for f in self.world.regions[r].shrunk_facets(half) {
-                self.model.le(dot3(&const3(f.normal), &p) - f.offset, fam(Family::Regions));
-            }
+            let stable = modes.box_modes[b] == BoxMode::Stable && self.world.floors[r].is_some();
+            let mut seen = Vec::new();
+            let facets = self.world.regions[r].shrunk_facets(half);
+            self.facet_rows(&p, &facets, stable, &mut seen, Family::Regions);
             let rested_before = self.coupled
                 && self.prev_box_modes.as_ref().is_some_and(|m| m[b] == BoxMode::Stable);
-            if modes.box_modes[b] == BoxMode::Stable && !rested_before {
-                if let Some(z) = self.world.floors[r] {
-                    self.model.eq(p[2].clone() - (z + half[2]), fam(Family::Regions));
-                }
+            if stable && !rested_before {
+                let z = self.world.floors[r].expect("checked");
+                self.model.eq(p[2].clone() - (z + half[2]), fam(Family::Regions));
             }
             if t + 1 == s.horizon && spec.goal.required {
-                for f in self.world.goals[b].shrunk_facets(half) {
-                    self.model.le(dot3(&const3(f.normal), &p) - f.offset, fam(Family::Goal));
-                }
+                let facets = self.world.goals[b].shrunk_facets(half);
+                self.facet_rows(&p, &facets, stable, &mut seen, Family::Goal);
             }
         }
         for l in 0..s.units.count {
-            for j in 0..FRAMES {
-                let p = vec3(kv.points[l][j]);
-                let r = modes.point_regions[l][j];
-                for f in &self.world.regions[r].facets {
-                    self.model.le(dot3(&const3(f.normal), &p) - f.offset, fam(Family::Regions));
-                }
-                if t == 0 {
-                    for f in &self.world.start_region.facets {
-                        self.model.le(dot3(&const3(f.normal), &p) - f.offset, fam(Family::Regions));
-                    }
-                }
-            }
             let mut on_floor = modes.ground_contact[l];
             if modes.unit_modes[l] == UnitMode::Free {
                 on_floor[0] = true;
             }
-            for e in End::BOTH {
-                if on_floor[e.index()] {
-                    let j = e.frame();
-                    if let Some(z) = self.world.floors[modes.point_regions[l][j]] {
-                        self.model.eq(Expr::from(kv.points[l][j][2]) - z, fam(Family::Regions));
-                    }
+            for j in 0..FRAMES {
+                let p = vec3(kv.points[l][j]);
+                let r = modes.point_regions[l][j];
+                let floor = self.world.floors[r];
+                let contact = End::BOTH.iter().any(|e| e.frame() == j && on_floor[e.index()]) && floor.is_some();
+                let mut seen = Vec::new();
+                let facets = self.world.regions[r].facets.clone();
+                self.facet_rows(&p, &facets, contact, &mut seen, Family::Regions);
+                if t == 0 {
+                    let facets = self.world.start_region.facets.clone();
+                    self.facet_rows(&p, &facets, contact, &mut seen, Family::Regions);
+                }
+                if contact {
+                    self.model.eq(p[2].clone() - floor.expect("checked"), fam(Family::Regions));
                 }
             }
         }
@@ -419,7 +432,7 @@ impl<'a> NlpBuilder<'a> {
 
     /// Separating planes aᵀx = b with aᵀa ≥ 0.5 between every pair of units
     /// and between every unit and every box.
-    fn collision(&mut self, _modes: &StepModes, kv: &mut KnotVars, guess: &KnotState) {
+    fn collision(&mut self, modes: &StepModes, kv: &mut KnotVars, guess: &KnotState) {
         let s = self.s;
         let (l_n, b_n) = (s.units.count, s.boxes.len());
         let mut pairs = Vec::new();
@@ -432,6 +445,25 @@ impl<'a> NlpBuilder<'a> {
             }
         }
         for (first, second) in pairs {
+            if let (Body::Box(b), Body::Unit(l)) = (first, second) {
+                if let Some(&(_, e, _, face, _)) = modes.box_anchor.iter().find(|c| c.0 == l && c.2 == b) {
+                    // Latched to face s: the face plane separates them; the
+                    // unit stays on its outer side (linear), the latched end
+                    // lies on it by the latching equations.
+                    let n = FACE_NORMALS[face];
+                    let o = face_offset(s.boxes[b].size, face);
+                    let pb = vec3(kv.box_position[b]);
+                    let plane = dot3(&const3(n), &pb) + dot(n, o);
+                    for j in 0..FRAMES {
+                        if j == e.frame() {
+                            continue;
+                        }
+                        let pj = vec3(kv.points[l][j]);
+                        self.model.ge(dot3(&const3(n), &pj) - plane.clone(), fam(Family::Collision));
+                    }
+                    continue;
+                }
+            }
             let pts_of = |body: Body, state: &KnotState| -> Vec<[f64; 3]> {
                 match body {
                     Body::Unit(l) => state.points[l].to_vec(),
@@ -541,7 +573,12 @@ impl<'a> NlpBuilder<'a> {
 
     /// Polish couplings across knots (requires every knot 0..T−1 added in order):
     /// box dynamics with explicit integration, point and ground speed limits.
-    pub fn add_couplings(&mut self, modes: &[StepModes], guess_velocity: &[Vec<[f64; 3]>]) {
+    pub fn add_couplings(
+        &mut self,
+        modes: &[StepModes],
+        guess_velocity: &[Vec<[f64; 3]>],
+        guess_arrival: &[Vec<[f64; 3]>],
+    ) {
         let s = self.s;
         let dt = s.step_durations();
         let g = s.limits.gravity;
@@ -555,7 +592,7 @@ impl<'a> NlpBuilder<'a> {
                 }
                 self.knots[t].box_velocity[b] = Some(v);
                 if t > 0 {
-                    let a = self.var3(-vmax, vmax, guess_velocity[t][b]);
+                    let a = self.var3(-vmax, vmax, guess_arrival[t][b]);
                     self.knots[t].box_arrival[b] = Some(a);
                     if modes[t].box_modes[b] != BoxMode::Stable {
                         self.eq3(vec3(v), vec3(a), Family::Dynamics);

@@ -87,6 +87,7 @@ impl NlpBackend for Ripopt {
             print_level: if s.log || std::env::var("LIMMS_NLP_LOG").is_ok() { 5 } else { 0 },
             ..ripopt::SolverOptions::default()
         };
+
         let r = ripopt::solve(&Problem(problem), &options);
         use ripopt::SolveStatus as S;
         let status = match r.status {
