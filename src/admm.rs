@@ -15,7 +15,9 @@ use crate::formulation::nlp::{KnotState, NlpBuilder};
 use crate::formulation::StepModes;
 use crate::model::{World, BOX_FACES, FRAMES, LINKS};
 use crate::scenario::Scenario;
-use crate::solve::{CompiledNlp, Expr, MipBackend, MipSettings, NlpBackend, NlpSettings, NlpStatus, Var};
+use crate::solve::{
+    CompiledNlp, Expr, MipBackend, MipSettings, NlpBackend, NlpSettings, NlpStatus, Var,
+};
 use crate::{Error, Result};
 
 /// Settings of the ADMM loop, with documented defaults.
@@ -163,23 +165,47 @@ fn layout(mip: &MipFormulation, s: &Scenario) -> Vec<Entry> {
     for t in 0..mip.horizon {
         for b in 0..s.boxes.len() {
             for k in 0..3 {
-                out.push(Entry { mip: v.box_position[b][t][k], t, what: Quantity::BoxPosition(b), k, scale: 1.0 });
+                out.push(Entry {
+                    mip: v.box_position[b][t][k],
+                    t,
+                    what: Quantity::BoxPosition(b),
+                    k,
+                    scale: 1.0,
+                });
             }
             for face in 0..BOX_FACES {
                 for l in 0..s.units.count {
                     for k in 0..3 {
-                        out.push(Entry { mip: v.force[b][face][l][t][k], t, what: Quantity::Force(b, face, l), k, scale: fs });
+                        out.push(Entry {
+                            mip: v.force[b][face][l][t][k],
+                            t,
+                            what: Quantity::Force(b, face, l),
+                            k,
+                            scale: fs,
+                        });
                     }
                 }
                 for k in 0..3 {
-                    out.push(Entry { mip: v.latch_moment[b][face][t][k], t, what: Quantity::LatchMoment(b, face), k, scale: ts });
+                    out.push(Entry {
+                        mip: v.latch_moment[b][face][t][k],
+                        t,
+                        what: Quantity::LatchMoment(b, face),
+                        k,
+                        scale: ts,
+                    });
                 }
             }
         }
         for l in 0..s.units.count {
             for j in 0..FRAMES {
                 for k in 0..3 {
-                    out.push(Entry { mip: v.point[l][t][j][k], t, what: Quantity::Point(l, j), k, scale: 1.0 });
+                    out.push(Entry {
+                        mip: v.point[l][t][j][k],
+                        t,
+                        what: Quantity::Point(l, j),
+                        k,
+                        scale: 1.0,
+                    });
                 }
             }
         }
@@ -201,8 +227,12 @@ fn mip_state(mip: &MipFormulation, s: &Scenario, x: &[f64], t: usize) -> KnotSta
     let v = &mip.vars;
     let v3 = |a: &[Var; 3]| [x[a[0].index()], x[a[1].index()], x[a[2].index()]];
     let mut st = KnotState {
-        box_position: (0..s.boxes.len()).map(|b| v3(&v.box_position[b][t])).collect(),
-        box_velocity: (0..s.boxes.len()).map(|b| v3(&v.box_velocity[b][t])).collect(),
+        box_position: (0..s.boxes.len())
+            .map(|b| v3(&v.box_position[b][t]))
+            .collect(),
+        box_velocity: (0..s.boxes.len())
+            .map(|b| v3(&v.box_velocity[b][t]))
+            .collect(),
         points: (0..s.units.count)
             .map(|l| std::array::from_fn(|j| v3(&v.point[l][t][j])))
             .collect(),
@@ -213,7 +243,8 @@ fn mip_state(mip: &MipFormulation, s: &Scenario, x: &[f64], t: usize) -> KnotSta
             for l in 0..s.units.count {
                 st.forces.insert((b, face, l), v3(&v.force[b][face][l][t]));
             }
-            st.latch_moments.insert((b, face), v3(&v.latch_moment[b][face][t]));
+            st.latch_moments
+                .insert((b, face), v3(&v.latch_moment[b][face][t]));
         }
     }
     st.derive_rotations(&s.robot);
@@ -224,7 +255,8 @@ fn residuals(entries: &[Entry], x: &[f64], states: &[KnotState]) -> Residuals {
     let mut pb = Vec::new();
     let mut pl = Vec::new();
     let mut force = Vec::new();
-    let mut acc: std::collections::BTreeMap<(usize, u8, usize, usize, usize), f64> = Default::default();
+    let mut acc: std::collections::BTreeMap<(usize, u8, usize, usize, usize), f64> =
+        Default::default();
     for e in entries {
         let d = x[e.mip.index()] * e.scale - nlp_value(&states[e.t], e.what, e.k) * e.scale;
         let key = match e.what {
@@ -301,19 +333,51 @@ fn solve_knot(
     nb.add_proximal();
     let compiled = CompiledNlp::new(&nb.model);
     let sol = backend.solve(&compiled, settings);
-    let v = nb.model.violations(&sol.x, crate::formulation::Family::ALL.len(), crate::formulation::Family::Bounds.index());
+    let v = nb.model.violations(
+        &sol.x,
+        crate::formulation::Family::ALL.len(),
+        crate::formulation::Family::Bounds.index(),
+    );
     let worst = v.iter().cloned().fold(0.0, f64::max);
     if std::env::var("LIMMS_DEBUG").is_ok() {
-        eprintln!("knot {t}: {:?} it {} {:.2}s n={} m={} viol {:?} modes {:?} {:?} wall {:?} box {:?}", sol.status, sol.iterations, sol.seconds, compiled.num_variables(), compiled.num_constraints(), v.iter().map(|x| format!("{x:.1e}")).collect::<Vec<_>>(), modes.unit_modes, modes.box_modes, modes.wall, modes.box_anchor);
+        eprintln!(
+            "knot {t}: {:?} it {} {:.2}s n={} m={} viol {:?} modes {:?} {:?} wall {:?} box {:?}",
+            sol.status,
+            sol.iterations,
+            sol.seconds,
+            compiled.num_variables(),
+            compiled.num_constraints(),
+            v.iter().map(|x| format!("{x:.1e}")).collect::<Vec<_>>(),
+            modes.unit_modes,
+            modes.box_modes,
+            modes.wall,
+            modes.box_anchor
+        );
     }
     // A point that satisfies every constraint is usable whatever the status
     // (ripopt reports tiny-step stops on converged points).
-    let status = if worst <= 1e-6 { NlpStatus::Acceptable.max_with(sol.status) } else { sol.status };
+    let status = if worst <= 1e-6 {
+        NlpStatus::Acceptable.max_with(sol.status)
+    } else {
+        sol.status
+    };
     (kv.read(&sol.x), status)
+}
+
+/// The model with every integer column fixed to its (rounded) value in `x`.
+fn fixed_modes(model: &crate::solve::MipModel, x: &[f64]) -> crate::solve::MipModel {
+    let mut lp = model.clone();
+    for j in 0..lp.columns.len() {
+        if lp.columns[j].integer {
+            lp.fix(Var(j as u32), x[j].round());
+        }
+    }
+    lp
 }
 
 /// Runs ADMM. `stop` is polled between solver calls (Ctrl-C); when it is set the
 /// loop ends after the current call with what it has.
+#[allow(clippy::too_many_arguments)]
 pub fn run(
     s: &Scenario,
     world: &World,
@@ -330,8 +394,10 @@ pub fn run(
     for e in &entries {
         let a = mip.model.continuous(0.0, f64::INFINITY);
         let row = mip.model.rows.len();
-        mip.model.range(Expr::from(a) - e.scale * e.mip, 0.0, f64::INFINITY);
-        mip.model.range(Expr::from(a) + e.scale * e.mip, 0.0, f64::INFINITY);
+        mip.model
+            .range(Expr::from(a) - e.scale * e.mip, 0.0, f64::INFINITY);
+        mip.model
+            .range(Expr::from(a) + e.scale * e.mip, 0.0, f64::INFINITY);
         aux.push((a, row));
     }
     let base_objective: Vec<f64> = mip.model.columns.iter().map(|c| c.objective).collect();
@@ -360,7 +426,21 @@ pub fn run(
                 x[aux[i].0.index()] = (e.scale * x[e.mip.index()] - c).abs();
             }
         }
-        let sol = mip_backend.solve(&mip.model, start.as_deref(), &settings.mip);
+        let mut sol = mip_backend.solve(&mip.model, start.as_deref(), &settings.mip);
+        // With the modes held the rest is an LP: solve it to optimality so the
+        // continuous copies are the best the MIP's modes allow, even when the
+        // MIP itself stopped at its time limit.
+        if let Some(x) = sol.values.as_ref() {
+            let lp = fixed_modes(&mip.model, x);
+            let lp_sol = mip_backend.solve(&lp, Some(x), &settings.mip);
+            sol.seconds += lp_sol.seconds;
+            if let Some(y) = lp_sol.values {
+                if lp_sol.objective <= sol.objective + 1e-9 {
+                    sol.objective = lp_sol.objective;
+                    sol.values = Some(y);
+                }
+            }
+        }
         mip_total += sol.seconds;
         let Some(x) = sol.values.clone() else {
             if it == 0 {
@@ -411,7 +491,18 @@ pub fn run(
         }
         let results: Vec<(KnotState, NlpStatus)> = (0..mip.horizon)
             .into_par_iter()
-            .map(|t| solve_knot(s, world, t, &modes[t], &guesses[t], &targets[t], nlp_backend, &settings.nlp))
+            .map(|t| {
+                solve_knot(
+                    s,
+                    world,
+                    t,
+                    &modes[t],
+                    &guesses[t],
+                    &targets[t],
+                    nlp_backend,
+                    &settings.nlp,
+                )
+            })
             .collect();
         let nlp_seconds = clock.elapsed().as_secs_f64();
         nlp_total += nlp_seconds;
@@ -458,7 +549,9 @@ pub fn run(
         }
         last_x = x.clone();
         start = Some(x);
-        if res.box_position.mean < settings.tolerance && res.joint_position.mean < settings.tolerance {
+        if res.box_position.mean < settings.tolerance
+            && res.joint_position.mean < settings.tolerance
+        {
             converged = true;
             break;
         }
@@ -466,17 +559,59 @@ pub fn run(
             break;
         }
     }
+    // The continuous part with the modes held: with every binary fixed the MIP
+    // is an LP; solve it for the box trajectory, forces and latch moments
+    // closest (L1) to the NLPs' box positions. Its solution satisfies the
+    // dynamics, force limits and arm moment balance exactly.
+    let mut lp = fixed_modes(&mip.model, &last_x);
+    for (j, c) in lp.columns.iter_mut().enumerate() {
+        c.objective = base_objective[j];
+    }
+    for (i, e) in entries.iter().enumerate() {
+        if let Quantity::BoxPosition(_) = e.what {
+            let (a, row) = aux[i];
+            let c = nlp_scaled[i];
+            lp.rows[row].lower = -c;
+            lp.rows[row + 1].lower = c;
+            lp.columns[a.index()].objective = base_objective[a.index()] + 10.0;
+        }
+    }
+    let lp_sol = mip_backend.solve(&lp, None, &settings.mip);
+    mip_total += lp_sol.seconds;
+    if let Some(x) = lp_sol.values {
+        last_x = x;
+    }
     let v = &mip.vars;
-    let v3 = |a: &[Var; 3]| [last_x[a[0].index()], last_x[a[1].index()], last_x[a[2].index()]];
+    let v3 = |a: &[Var; 3]| {
+        [
+            last_x[a[0].index()],
+            last_x[a[1].index()],
+            last_x[a[2].index()],
+        ]
+    };
     let box_velocity = (0..mip.horizon)
-        .map(|t| (0..s.boxes.len()).map(|b| v3(&v.box_velocity[b][t])).collect())
+        .map(|t| {
+            (0..s.boxes.len())
+                .map(|b| v3(&v.box_velocity[b][t]))
+                .collect()
+        })
         .collect();
     let mip_box_position = (0..mip.horizon)
-        .map(|t| (0..s.boxes.len()).map(|b| v3(&v.box_position[b][t])).collect())
+        .map(|t| {
+            (0..s.boxes.len())
+                .map(|b| v3(&v.box_position[b][t]))
+                .collect()
+        })
         .collect();
-    let mip_states = (0..mip.horizon).map(|t| mip_state(mip, s, &last_x, t)).collect();
+    let mip_states = (0..mip.horizon)
+        .map(|t| mip_state(mip, s, &last_x, t))
+        .collect();
     let box_arrival = (0..mip.horizon)
-        .map(|t| (0..s.boxes.len()).map(|b| v3(&v.box_arrival[b][t])).collect())
+        .map(|t| {
+            (0..s.boxes.len())
+                .map(|b| v3(&v.box_arrival[b][t]))
+                .collect()
+        })
         .collect();
     Ok(AdmmOutcome {
         mip_states,

@@ -4,6 +4,8 @@
 //! (rotation-matrix kinematics, separating planes, moment balance); a polish
 //! step makes the final plan feasible and an independent checker verifies it.
 #![warn(missing_docs)]
+// Index loops over x/y/z components and knots read like the math here.
+#![allow(clippy::needless_range_loop)]
 
 extern crate cbc_src;
 

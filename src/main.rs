@@ -24,7 +24,11 @@ mod exit {
 }
 
 #[derive(Parser)]
-#[command(name = "limms", version, about = "Multi-modal multi-agent planner for LIMMS latching modular robots")]
+#[command(
+    name = "limms",
+    version,
+    about = "Multi-modal multi-agent planner for LIMMS latching modular robots"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -44,8 +48,8 @@ enum Command {
         /// Maximum ADMM iterations.
         #[arg(long, default_value_t = 15)]
         iterations: usize,
-        /// Time limit of every MIP solve, seconds.
-        #[arg(long, default_value_t = 60.0)]
+        /// Time limit of every MIP solve, seconds (the incumbent is used when it is hit).
+        #[arg(long, default_value_t = 10.0)]
         time_limit: f64,
         /// MIP solver.
         #[arg(long, value_enum, default_value_t = MipArg::Highs)]
@@ -124,7 +128,13 @@ fn main() -> ExitCode {
             let mip = limms::formulation::mip::MipFormulation::new(&s, &world);
             match limms::output::write_atomic(&file, mip.model.to_mps().as_bytes()) {
                 Ok(()) => {
-                    println!("wrote {} ({} columns, {} binary, {} rows)", file.display(), mip.model.columns.len(), mip.model.integer_count(), mip.model.rows.len());
+                    println!(
+                        "wrote {} ({} columns, {} binary, {} rows)",
+                        file.display(),
+                        mip.model.columns.len(),
+                        mip.model.integer_count(),
+                        mip.model.rows.len()
+                    );
                     ExitCode::SUCCESS
                 }
                 Err(e) => fail(e),
@@ -138,16 +148,33 @@ fn main() -> ExitCode {
     }
 }
 
-fn run_plan(name: &str, out: Option<PathBuf>, iterations: usize, time_limit: f64, mip: MipArg, quiet: bool) -> ExitCode {
+fn run_plan(
+    name: &str,
+    out: Option<PathBuf>,
+    iterations: usize,
+    time_limit: f64,
+    mip: MipArg,
+    quiet: bool,
+) -> ExitCode {
     let scenario = match Scenario::load(name) {
         Ok(s) => s,
         Err(e) => return fail(e),
     };
     if iterations == 0 {
-        return fail(Error::invalid("command line", "--iterations", 0, "an integer ≥ 1"));
+        return fail(Error::invalid(
+            "command line",
+            "--iterations",
+            0,
+            "an integer ≥ 1",
+        ));
     }
     if !(time_limit.is_finite() && time_limit > 0.0) {
-        return fail(Error::invalid("command line", "--time-limit", time_limit, "a number of seconds > 0"));
+        return fail(Error::invalid(
+            "command line",
+            "--time-limit",
+            time_limit,
+            "a number of seconds > 0",
+        ));
     }
     let mut settings = PlanSettings::default();
     settings.admm.iterations = iterations;
@@ -163,7 +190,13 @@ fn run_plan(name: &str, out: Option<PathBuf>, iterations: usize, time_limit: f64
     }
     let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&scenario.name));
     if !quiet {
-        println!("planning `{}`: T = {} knots, {} unit(s), {} box(es)", scenario.name, scenario.horizon, scenario.units.count, scenario.boxes.len());
+        println!(
+            "planning `{}`: T = {} knots, {} unit(s), {} box(es)",
+            scenario.name,
+            scenario.horizon,
+            scenario.units.count,
+            scenario.boxes.len()
+        );
     }
     let mut progress = |r: &limms::admm::IterationReport| {
         if !quiet {
@@ -201,7 +234,11 @@ fn run_plan(name: &str, out: Option<PathBuf>, iterations: usize, time_limit: f64
         return ExitCode::from(exit::INTERRUPTED);
     }
     if !p.check.passed {
-        eprintln!("the plan does not pass the checker (max violation {:.3e}); see `limms check {}`", p.check.max_violation, path.display());
+        eprintln!(
+            "the plan does not pass the checker (max violation {:.3e}); see `limms check {}`",
+            p.check.max_violation,
+            path.display()
+        );
         return ExitCode::from(exit::CHECK_FAILED);
     }
     ExitCode::SUCCESS
@@ -211,7 +248,11 @@ fn print_summary(p: &Plan) {
     let st = &p.stats;
     let last = p.admm.iterations.last();
     println!("summary:");
-    println!("  ADMM iterations      {}{}", p.admm.iterations.len(), if p.admm.converged { " (converged)" } else { "" });
+    println!(
+        "  ADMM iterations      {}{}",
+        p.admm.iterations.len(),
+        if p.admm.converged { " (converged)" } else { "" }
+    );
     if let Some(r) = last {
         println!(
             "  final residuals      r_pB mean {:.3e} max {:.3e} m | r_pL mean {:.3e} max {:.3e} m | r_RL mean {:.3e} max {:.3e}",
@@ -277,7 +318,11 @@ fn run_check(path: &std::path::Path, scenario: Option<&str>, tolerance: f64) -> 
     }
     println!(
         "{} (max violation {:.3e}, tolerance {:.0e})",
-        if report.passed { "plan passes" } else { "plan FAILS" },
+        if report.passed {
+            "plan passes"
+        } else {
+            "plan FAILS"
+        },
         report.max_violation,
         tolerance
     );

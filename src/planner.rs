@@ -10,8 +10,8 @@ use crate::formulation::nlp::KnotState;
 use crate::formulation::{ContactKind, EndName, Family, StepModes};
 use crate::model::{World, LINKS};
 use crate::output::plan::{
-    AdmmSection, BoxState, Connection, ContactForce, Frame, Plan, PolishSection, Stats, Step, UnitState,
-    SCHEMA_VERSION,
+    AdmmSection, BoxState, Connection, ContactForce, Frame, Plan, PolishSection, Stats, Step,
+    UnitState, SCHEMA_VERSION,
 };
 use crate::polish::{self, PolishOutcome};
 use crate::scenario::Scenario;
@@ -61,7 +61,16 @@ pub fn plan(
     );
     let mip_backend = settings.mip_solver.backend();
     let nlp_backend = crate::solve::ripopt::Ripopt;
-    let outcome = admm::run(s, &world, &mut mip, mip_backend.as_ref(), &nlp_backend, &settings.admm, stop, progress)?;
+    let outcome = admm::run(
+        s,
+        &world,
+        &mut mip,
+        mip_backend.as_ref(),
+        &nlp_backend,
+        &settings.admm,
+        stop,
+        progress,
+    )?;
     let interrupted = stop.load(std::sync::atomic::Ordering::SeqCst);
     let pol = polish::polish(s, &world, &outcome, &nlp_backend, &settings.polish);
     let mut plan = assemble(s, &world, &outcome, &pol, !interrupted);
@@ -88,7 +97,10 @@ fn family_map(v: &[f64]) -> BTreeMap<String, f64> {
         .iter()
         .zip(v)
         .map(|(f, x)| {
-            let name = serde_json::to_value(f).ok().and_then(|j| j.as_str().map(String::from)).unwrap_or_default();
+            let name = serde_json::to_value(f)
+                .ok()
+                .and_then(|j| j.as_str().map(String::from))
+                .unwrap_or_default();
             (name, *x)
         })
         .collect()
@@ -100,7 +112,11 @@ fn frames_of(state: &KnotState, l: usize) -> Vec<Frame> {
             let k = j.min(LINKS - 1);
             let x = state.axes[l][k];
             let z = state.bends[l][k];
-            let y = [z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]];
+            let y = [
+                z[1] * x[2] - z[2] * x[1],
+                z[2] * x[0] - z[0] * x[2],
+                z[0] * x[1] - z[1] * x[0],
+            ];
             Frame {
                 position: state.points[l][j],
                 rotation: [[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]],
@@ -112,12 +128,22 @@ fn frames_of(state: &KnotState, l: usize) -> Vec<Frame> {
 fn connections_of(modes: &StepModes, l: usize) -> Vec<Connection> {
     crate::model::End::BOTH
         .iter()
-        .filter_map(|&e| modes.target(l, e).map(|to| Connection { end: e.into(), to }))
+        .filter_map(|&e| {
+            modes
+                .target(l, e)
+                .map(|to| Connection { end: e.into(), to })
+        })
         .collect()
 }
 
 /// Builds the plan from the ADMM modes and the polished states.
-fn assemble(s: &Scenario, world: &World, admm: &AdmmOutcome, pol: &PolishOutcome, complete: bool) -> Plan {
+fn assemble(
+    s: &Scenario,
+    world: &World,
+    admm: &AdmmOutcome,
+    pol: &PolishOutcome,
+    complete: bool,
+) -> Plan {
     let dt = s.step_durations();
     let mut time = 0.0;
     let mut steps = Vec::new();
@@ -134,7 +160,9 @@ fn assemble(s: &Scenario, world: &World, admm: &AdmmOutcome, pol: &PolishOutcome
         let units = (0..s.units.count)
             .map(|l| {
                 let mut contact: Vec<EndName> = Vec::new();
-                if modes.ground_contact[l][0] || modes.unit_modes[l] == crate::formulation::UnitMode::Free {
+                if modes.ground_contact[l][0]
+                    || modes.unit_modes[l] == crate::formulation::UnitMode::Free
+                {
                     contact.push(EndName::Base);
                 }
                 if modes.ground_contact[l][1] {
@@ -158,7 +186,12 @@ fn assemble(s: &Scenario, world: &World, admm: &AdmmOutcome, pol: &PolishOutcome
                 kind,
                 force: st.forces.get(&(b, face, l)).copied().unwrap_or([0.0; 3]),
                 latch_moment: match kind {
-                    ContactKind::Arm => Some(st.latch_moments.get(&(b, face)).copied().unwrap_or([0.0; 3])),
+                    ContactKind::Arm => Some(
+                        st.latch_moments
+                            .get(&(b, face))
+                            .copied()
+                            .unwrap_or([0.0; 3]),
+                    ),
                     ContactKind::Leg => None,
                 },
             })

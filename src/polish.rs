@@ -1,47 +1,95 @@
 //! Polish: with every binary of the last MIP fixed (modes, connections,
-//! regions, contacts), one NLP over the whole horizon with the constraints of
-//! both sides — kinematics, latching, collisions, forces, moments, regions,
-//! box dynamics and speed limits — started from and kept close to the ADMM
-//! iterate, so the returned plan is feasible to tolerance.
+//! regions, contacts), make the plan feasible to tolerance.
+//!
+//! The couplings between knots are the box dynamics (linear) and the speed
+//! limits. ADMM ends with the fixed-mode LP, whose box trajectory, forces and
+//! latch moments satisfy the dynamics exactly; polish then solves the knots in
+//! order, each an NLP with every per-knot constraint (kinematics, latching,
+//! collisions, regions, force norms, moment balance), the box and forces held
+//! at the LP values, and exact speed limits relative to the knot before. Each
+//! knot stays close to its ADMM pose. The result is checked against one
+//! reference model over the whole horizon that holds the constraints of both
+//! sides; its violation is reported before (at the ADMM iterate) and after.
 
 use crate::admm::AdmmOutcome;
 use crate::formulation::nlp::{KnotState, NlpBuilder};
-use crate::formulation::Family;
+use crate::formulation::{Family, UnitMode};
 use crate::model::World;
 use crate::scenario::Scenario;
-use crate::solve::{CompiledNlp, NlpBackend, NlpSettings, NlpStatus};
+use crate::solve::{CompiledNlp, NlpBackend, NlpModel, NlpSettings, NlpStatus};
 
 /// Result of the polish step.
 #[derive(Debug, Clone)]
 pub struct PolishOutcome {
-    /// Solver status.
+    /// `Optimal` when every knot solved to tolerance; otherwise the status of
+    /// the first knot that did not.
     pub status: NlpStatus,
+    /// Knot whose NLP failed first, if any.
+    pub failed_knot: Option<usize>,
     /// States of every knot after polish.
     pub states: Vec<KnotState>,
     /// Largest violation per family at the ADMM iterate (before polish).
     pub violation_before: Vec<f64>,
     /// Largest violation per family after polish.
     pub violation_after: Vec<f64>,
-    /// Solver iterations.
+    /// Solver iterations, summed over knots.
     pub iterations: usize,
     /// Wall-clock seconds.
     pub seconds: f64,
-    /// Continuous variables and (equality, inequality) rows of the polish NLP.
+    /// Free variables and (equality, inequality) rows of the reference model.
     pub size: (usize, usize, usize),
 }
 
-/// Default polish settings: tight tolerances.
+/// Largest violation a polished knot may keep (well inside the checker's 1e-6).
+const TOLERANCE: f64 = 1e-8;
+
+/// Default polish settings: tight tolerances, a per-knot time limit.
 pub fn default_settings() -> NlpSettings {
     NlpSettings {
-        time_limit: 60.0,
-        max_iterations: 1000,
-        tolerance: 1e-8,
-        constraint_tolerance: 1e-9,
+        time_limit: 5.0,
+        max_iterations: 300,
+        tolerance: 1e-9,
+        constraint_tolerance: 1e-10,
         log: false,
     }
 }
 
-/// Runs the polish NLP from the ADMM outcome.
+/// The ADMM iterate's guess of knot t: unit poses from the NLPs, box states,
+/// forces and latch moments from the fixed-mode LP.
+fn guess(admm: &AdmmOutcome, t: usize) -> KnotState {
+    let mut g = admm.states[t].clone();
+    g.box_position = admm.mip_box_position[t].clone();
+    g.box_velocity = admm.box_velocity[t].clone();
+    g.forces = admm.mip_states[t].forces.clone();
+    g.latch_moments = admm.mip_states[t].latch_moments.clone();
+    g
+}
+
+/// The whole-horizon reference model (all constraints of both sides) and a
+/// function writing knot states into its variable vector.
+fn reference<'a>(s: &'a Scenario, world: &'a World, admm: &AdmmOutcome) -> NlpBuilder<'a> {
+    let mut nb = NlpBuilder::new(s, world);
+    nb.coupled = true;
+    for (t, modes) in admm.modes.iter().enumerate() {
+        nb.add_knot(t, modes, &guess(admm, t));
+    }
+    nb.add_couplings(&admm.modes, &admm.box_velocity, &admm.box_arrival);
+    nb
+}
+
+fn evaluate(nb: &NlpBuilder, states: &[KnotState], admm: &AdmmOutcome) -> Vec<f64> {
+    let mut x = nb.model.initial.clone();
+    for (t, kv) in nb.knots.iter().enumerate() {
+        kv.write(&states[t], &admm.box_arrival[t], &mut x);
+    }
+    violations(&nb.model, &x)
+}
+
+fn violations(m: &NlpModel, x: &[f64]) -> Vec<f64> {
+    m.violations(x, Family::ALL.len(), Family::Bounds.index())
+}
+
+/// Runs polish from the ADMM outcome.
 pub fn polish(
     s: &Scenario,
     world: &World,
@@ -50,58 +98,104 @@ pub fn polish(
     settings: &NlpSettings,
 ) -> PolishOutcome {
     let clock = std::time::Instant::now();
-    let mut nb = NlpBuilder::new(s, world);
-    nb.coupled = true;
-    for (t, modes) in admm.modes.iter().enumerate() {
-        let mut guess = admm.states[t].clone();
-        // Box trajectory and forces from the MIP: they satisfy the dynamics
-        // exactly; the unit poses come from the NLPs.
-        guess.box_position = admm.mip_box_position[t].clone();
-        guess.forces = admm.mip_states[t].forces.clone();
-        guess.latch_moments = admm.mip_states[t].latch_moments.clone();
-        nb.add_knot(t, modes, &guess);
-    }
-    nb.add_couplings(&admm.modes, &admm.box_velocity, &admm.box_arrival);
-    // Stay close to the ADMM iterate: points from the NLPs, boxes from the MIP.
-    for t in 0..admm.modes.len() {
-        let kv = nb.knots[t].clone();
-        for (l, pts) in kv.points.iter().enumerate() {
-            for (j, p) in pts.iter().enumerate() {
-                for k in 0..3 {
-                    nb.track(p[k], admm.states[t].points[l][j][k], 1.0);
-                }
-            }
-        }
-        for (b, p) in kv.box_position.iter().enumerate() {
-            for k in 0..3 {
-                nb.track(p[k], admm.mip_box_position[t][b][k], 1.0);
-            }
-        }
-    }
-    nb.add_proximal();
-    let families = Family::ALL.len();
-    let bounds = Family::Bounds.index();
-    let violation_before = nb.model.violations(&nb.model.initial, families, bounds);
-    let compiled = CompiledNlp::new(&nb.model);
+    let reference_model = reference(s, world, admm);
+    let before: Vec<KnotState> = (0..admm.modes.len()).map(|t| guess(admm, t)).collect();
+    let violation_before = evaluate(&reference_model, &before, admm);
+    let compiled = CompiledNlp::new(&reference_model.model);
     let size = (
         compiled.num_variables(),
         compiled.num_equalities(),
         compiled.num_constraints() - compiled.num_equalities(),
     );
-    let sol = backend.solve(&compiled, settings);
-    let violation_after = nb.model.violations(&sol.x, families, bounds);
-    if std::env::var("LIMMS_DEBUG").is_ok() {
-        eprintln!("polish {:?} it {} {:.1}s before {:?} after {:?}", sol.status, sol.iterations, sol.seconds,
-            violation_before.iter().map(|x| format!("{x:.1e}")).collect::<Vec<_>>(),
-            violation_after.iter().map(|x| format!("{x:.1e}")).collect::<Vec<_>>());
+    let dt = s.step_durations();
+    let mut states: Vec<KnotState> = Vec::new();
+    let mut status = NlpStatus::Optimal;
+    let mut failed_knot = None;
+    let mut iterations = 0;
+    for (t, modes) in admm.modes.iter().enumerate() {
+        let g = guess(admm, t);
+        // Attempts: from the ADMM pose; then, when that fails (typically a
+        // speed limit to the knot before), from the previous knot's polished
+        // pose, tracking the ADMM pose and then the previous pose.
+        let mut attempts = vec![(g.clone(), g.clone())];
+        if t > 0 {
+            let mut from_prev = g.clone();
+            let prev = &states[t - 1];
+            from_prev.points = prev.points.clone();
+            from_prev.axes = prev.axes.clone();
+            from_prev.bends = prev.bends.clone();
+            attempts.push((from_prev.clone(), g.clone()));
+            attempts.push((from_prev.clone(), from_prev));
+        }
+        // Last resort: the LP's own (relaxed-kinematics) points as start and target.
+        let mut from_lp = admm.mip_states[t].clone();
+        from_lp.box_velocity = g.box_velocity.clone();
+        from_lp.planes = g.planes.clone();
+        attempts.push((from_lp.clone(), from_lp));
+        let mut best: Option<(f64, KnotState, NlpStatus)> = None;
+        for (start, target) in attempts {
+            let mut nb = NlpBuilder::new(s, world);
+            let k = nb.add_knot(t, modes, &start);
+            nb.hold_box_and_forces(k, &g);
+            if t > 0 {
+                let free_both: Vec<bool> = (0..s.units.count)
+                    .map(|l| {
+                        modes.unit_modes[l] == UnitMode::Free
+                            && admm.modes[t - 1].unit_modes[l] == UnitMode::Free
+                    })
+                    .collect();
+                nb.speed_from(k, &states[t - 1], dt[t - 1], &free_both);
+            }
+            let kv = nb.knots[k].clone();
+            for (l, pts) in kv.points.iter().enumerate() {
+                for (j, p) in pts.iter().enumerate() {
+                    for c in 0..3 {
+                        nb.track(p[c], target.points[l][j][c], 1.0);
+                    }
+                }
+            }
+            nb.add_proximal();
+            let compiled = CompiledNlp::new(&nb.model);
+            let sol = backend.solve(&compiled, settings);
+            iterations += sol.iterations;
+            let worst = violations(&nb.model, &sol.x)
+                .into_iter()
+                .fold(0.0, f64::max);
+            if std::env::var("LIMMS_DEBUG").is_ok() {
+                eprintln!(
+                    "polish knot {t}: {:?} it {} {:.2}s worst {worst:.2e}",
+                    sol.status, sol.iterations, sol.seconds
+                );
+            }
+            let mut st = kv.read(&sol.x);
+            st.box_velocity = g.box_velocity.clone();
+            let better = best.as_ref().is_none_or(|b| worst < b.0);
+            if better {
+                best = Some((worst, st, sol.status.clone()));
+            }
+            if worst <= TOLERANCE {
+                break;
+            }
+        }
+        let (worst, st, st_status) = best.expect("at least one attempt");
+        if worst > TOLERANCE && failed_knot.is_none() {
+            failed_knot = Some(t);
+            status = if st_status.converged() {
+                NlpStatus::Failed(format!("violation {worst:.1e}"))
+            } else {
+                st_status
+            };
+        }
+        states.push(st);
     }
-    let states = nb.knots.iter().map(|k| k.read(&sol.x)).collect();
+    let violation_after = evaluate(&reference_model, &states, admm);
     PolishOutcome {
-        status: sol.status,
+        status,
+        failed_knot,
         states,
         violation_before,
         violation_after,
-        iterations: sol.iterations,
+        iterations,
         seconds: clock.elapsed().as_secs_f64(),
         size,
     }

@@ -14,9 +14,10 @@ pub fn precheck(s: &Scenario) -> Result<()> {
     for (i, b) in s.boxes.iter().enumerate() {
         let weight = b.mass * s.limits.gravity;
         let available = units.min(crate::model::BOX_FACES) as f64 * fmax;
-        let start = world.regions.iter().any(|r| {
-            r.contains(b.start, 1e-9) && r.contains(world.goals[i].centroid(), 1e-9)
-        });
+        let start = world
+            .regions
+            .iter()
+            .any(|r| r.contains(b.start, 1e-9) && r.contains(world.goals[i].centroid(), 1e-9));
         // A box that must leave its start needs to be lifted or carried at some point.
         if weight > available && !start {
             return Err(Error::Infeasible(Infeasibility {

@@ -39,7 +39,11 @@ const MG: f64 = 0.5 * 9.81;
 type V3 = [f64; 3];
 
 fn cross(a: V3, b: V3) -> V3 {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 /// Distances of the 8 frames from the base along a straight chain.
@@ -62,11 +66,22 @@ fn straight(base: V3, x: V3, z: V3) -> Vec<Frame> {
     let r = rotation(x, z);
     arc()
         .iter()
-        .map(|s| Frame { position: [base[0] + s * x[0], base[1] + s * x[1], base[2] + s * x[2]], rotation: r })
+        .map(|s| Frame {
+            position: [base[0] + s * x[0], base[1] + s * x[1], base[2] + s * x[2]],
+            rotation: r,
+        })
         .collect()
 }
 
-fn scenario_toml(horizon: usize, dt: &str, units: usize, start_region: &str, box_start: V3, goal: &str, extra: &str) -> String {
+fn scenario_toml(
+    horizon: usize,
+    dt: &str,
+    units: usize,
+    start_region: &str,
+    box_start: V3,
+    goal: &str,
+    extra: &str,
+) -> String {
     format!(
         r#"
 name = "check-fixture"
@@ -132,7 +147,10 @@ fn envelope(scenario: Scenario, steps: Vec<Step>) -> Plan {
         complete: true,
         scenario,
         steps,
-        admm: AdmmSection { iterations: Vec::new(), converged: true },
+        admm: AdmmSection {
+            iterations: Vec::new(),
+            converged: true,
+        },
         polish: PolishSection {
             status: "fixture".into(),
             max_violation_before: 0.0,
@@ -155,7 +173,12 @@ fn envelope(scenario: Scenario, steps: Vec<Step>) -> Plan {
             polish_seconds: 0.0,
             total_seconds: 0.0,
         },
-        check: CheckReport { passed: false, max_violation: 0.0, tolerance: TOL, families: Vec::new() },
+        check: CheckReport {
+            passed: false,
+            max_violation: 0.0,
+            tolerance: TOL,
+            families: Vec::new(),
+        },
     }
 }
 
@@ -164,11 +187,21 @@ const X: V3 = [1.0, 0.0, 0.0];
 const Z: V3 = [0.0, 0.0, 1.0];
 
 fn box_at(position: V3, mode: BoxMode) -> BoxState {
-    BoxState { position, velocity: [0.0; 3], mode, region: "floor".into() }
+    BoxState {
+        position,
+        velocity: [0.0; 3],
+        mode,
+        region: "floor".into(),
+    }
 }
 
 fn free_unit(frames: Vec<Frame>) -> UnitState {
-    UnitState { mode: UnitMode::Free, frames, connections: Vec::new(), ground_contact: vec![EndName::Base] }
+    UnitState {
+        mode: UnitMode::Free,
+        frames,
+        connections: Vec::new(),
+        ground_contact: vec![EndName::Base],
+    }
 }
 
 fn arm_unit() -> UnitState {
@@ -176,10 +209,17 @@ fn arm_unit() -> UnitState {
         mode: UnitMode::Arm,
         frames: straight([0.0, 0.0, 0.15], X, Z),
         connections: vec![
-            Connection { end: EndName::Base, to: Target::WallAnchor { anchor: 0 } },
+            Connection {
+                end: EndName::Base,
+                to: Target::WallAnchor { anchor: 0 },
+            },
             Connection {
                 end: EndName::Tip,
-                to: Target::BoxAnchor { box_index: 0, face: 1, contact: ContactKind::Arm },
+                to: Target::BoxAnchor {
+                    box_index: 0,
+                    face: 1,
+                    contact: ContactKind::Arm,
+                },
             },
         ],
         ground_contact: Vec::new(),
@@ -230,7 +270,10 @@ fn plan_a() -> Plan {
 /// Fixture A held for one more knot (T = 3): knot 2 equals knot 1; the arm's
 /// force balances gravity exactly (a = 4.905/0.5 − 9.81 = 0) so the box stays.
 fn plan_hold3(extra: &str) -> Plan {
-    envelope(scenario_a(3, extra), vec![knot0(), knot_held(1, Some(1.0)), knot_held(2, None)])
+    envelope(
+        scenario_a(3, extra),
+        vec![knot0(), knot_held(1, Some(1.0)), knot_held(2, None)],
+    )
 }
 
 /// T = 3, the arm lets go at knot 2: the unit is back at its knot-0 pose and
@@ -240,15 +283,25 @@ fn plan_release3(extra: &str) -> Plan {
     k2.index = 2;
     k2.time = 2.0;
     k2.dt = None;
-    envelope(scenario_a(3, extra), vec![knot0(), knot_held(1, Some(1.0)), k2])
+    envelope(
+        scenario_a(3, extra),
+        vec![knot0(), knot_held(1, Some(1.0)), k2],
+    )
 }
 
 fn failed(r: &CheckReport) -> Vec<&str> {
-    r.families.iter().filter(|f| !f.passed).map(|f| f.family.as_str()).collect()
+    r.families
+        .iter()
+        .filter(|f| !f.passed)
+        .map(|f| f.family.as_str())
+        .collect()
 }
 
 fn family<'a>(r: &'a CheckReport, name: &str) -> &'a FamilyCheck {
-    r.families.iter().find(|f| f.family == name).expect("family present")
+    r.families
+        .iter()
+        .find(|f| f.family == name)
+        .expect("family present")
 }
 
 fn assert_passes(p: &Plan) {
@@ -273,8 +326,18 @@ fn fixture_passes_every_family_in_order() {
     assert_eq!(
         names,
         [
-            "structure", "logic", "initial", "kinematics", "latching", "regions", "collision", "forces", "moments",
-            "dynamics", "speed", "goal"
+            "structure",
+            "logic",
+            "initial",
+            "kinematics",
+            "latching",
+            "regions",
+            "collision",
+            "forces",
+            "moments",
+            "dynamics",
+            "speed",
+            "goal"
         ]
     );
     for f in &r.families {
@@ -295,9 +358,15 @@ fn fixture_survives_json_round_trip_with_documented_tags() {
     // 0.9620000000000001), so compare numbers to 1e-12 and the rest exactly.
     assert_eq!(back.scenario, p.scenario);
     for (a, b) in back.steps.iter().zip(&p.steps) {
-        assert_eq!((a.index, a.dt, a.forces.len()), (b.index, b.dt, b.forces.len()));
+        assert_eq!(
+            (a.index, a.dt, a.forces.len()),
+            (b.index, b.dt, b.forces.len())
+        );
         for (ua, ub) in a.units.iter().zip(&b.units) {
-            assert_eq!((ua.mode, &ua.connections, &ua.ground_contact), (ub.mode, &ub.connections, &ub.ground_contact));
+            assert_eq!(
+                (ua.mode, &ua.connections, &ua.ground_contact),
+                (ub.mode, &ub.connections, &ub.ground_contact)
+            );
             for (fa, fb) in ua.frames.iter().zip(&ub.frames) {
                 for k in 0..3 {
                     assert!((fa.position[k] - fb.position[k]).abs() < 1e-12);
@@ -323,11 +392,24 @@ fn fixture_survives_json_round_trip_with_documented_tags() {
     assert_eq!(k1["forces"][0]["box"], 0);
     assert_eq!(k1["forces"][0]["kind"], "arm");
     assert_eq!(v["steps"][0]["units"][0]["ground_contact"][0], "base");
-    assert_eq!(v["steps"][0]["units"][0]["frames"][0]["rotation"][0][0], 1.0);
-    let unit_target = serde_json::to_value(Target::Unit { unit: 2, end: EndName::Tip }).unwrap();
-    assert_eq!(unit_target, serde_json::json!({"kind": "unit", "unit": 2, "end": "tip"}));
+    assert_eq!(
+        v["steps"][0]["units"][0]["frames"][0]["rotation"][0][0],
+        1.0
+    );
+    let unit_target = serde_json::to_value(Target::Unit {
+        unit: 2,
+        end: EndName::Tip,
+    })
+    .unwrap();
+    assert_eq!(
+        unit_target,
+        serde_json::json!({"kind": "unit", "unit": 2, "end": "tip"})
+    );
     assert_eq!(serde_json::to_value(UnitMode::AddArm).unwrap(), "add_arm");
-    assert_eq!(serde_json::to_value(BoxMode::QuadrupedBody).unwrap(), "quadruped_body");
+    assert_eq!(
+        serde_json::to_value(BoxMode::QuadrupedBody).unwrap(),
+        "quadruped_body"
+    );
 }
 
 #[test]
@@ -337,7 +419,11 @@ fn moved_box_fails_dynamics_and_latching() {
     let r = assert_only(&p, &["latching", "dynamics"]);
     assert!((family(&r, "dynamics").max_violation - 0.05).abs() < 1e-9);
     assert!((family(&r, "latching").max_violation - 0.05).abs() < 1e-9);
-    assert!(family(&r, "dynamics").worst.contains("box 0"), "{}", family(&r, "dynamics").worst);
+    assert!(
+        family(&r, "dynamics").worst.contains("box 0"),
+        "{}",
+        family(&r, "dynamics").worst
+    );
 }
 
 #[test]
@@ -359,7 +445,11 @@ fn wrong_scenario_link_length_names_both_lengths() {
     let k = family(&r, "kinematics");
     assert!(!k.passed);
     assert!((k.max_violation - 0.0012).abs() < 1e-9, "{k:?}");
-    assert!(k.worst.contains("unit 0, link 2: length 0.33 vs 0.3312"), "{}", k.worst);
+    assert!(
+        k.worst.contains("unit 0, link 2: length 0.33 vs 0.3312"),
+        "{}",
+        k.worst
+    );
 }
 
 #[test]
@@ -376,7 +466,11 @@ fn non_orthonormal_rotation_fails_kinematics() {
     // |RᵀR − I| = 1.01² − 1 = 0.0201 and det R − 1 = 1.01³ − 1 = 0.030301.
     let k = family(&r, "kinematics");
     assert!((k.max_violation - 0.030301).abs() < 1e-9, "{k:?}");
-    assert!(k.worst.contains("knot 0, unit 0, frame 3: det"), "{}", k.worst);
+    assert!(
+        k.worst.contains("knot 0, unit 0, frame 3: det"),
+        "{}",
+        k.worst
+    );
 }
 
 #[test]
@@ -449,17 +543,31 @@ fn free_unit_off_the_floor_fails_regions() {
     p.steps[0].units[0].frames = straight([0.1, -0.5, 0.02], X, Z);
     let r = assert_only(&p, &["regions"]);
     assert!((family(&r, "regions").max_violation - 0.02).abs() < 1e-9);
-    assert!(family(&r, "regions").worst.contains("base end on the ground"), "{}", family(&r, "regions").worst);
+    assert!(
+        family(&r, "regions")
+            .worst
+            .contains("base end on the ground"),
+        "{}",
+        family(&r, "regions").worst
+    );
 }
 
 #[test]
 fn leg_connection_on_manipulated_box_fails_logic() {
     let mut p = plan_a();
-    p.steps[1].units[0].connections[1].to = Target::BoxAnchor { box_index: 0, face: 1, contact: ContactKind::Leg };
+    p.steps[1].units[0].connections[1].to = Target::BoxAnchor {
+        box_index: 0,
+        face: 1,
+        contact: ContactKind::Leg,
+    };
     p.steps[1].forces.clear(); // keep `forces`/`moments` out of it
     let r = assert_only(&p, &["logic"]);
     assert_eq!(family(&r, "logic").max_violation, 1.0);
-    assert!(family(&r, "logic").worst.contains("leg"), "{}", family(&r, "logic").worst);
+    assert!(
+        family(&r, "logic").worst.contains("leg"),
+        "{}",
+        family(&r, "logic").worst
+    );
 }
 
 #[test]
@@ -468,18 +576,30 @@ fn logic_rules_each_break_alone() {
     let mut p = plan_a();
     p.steps[1].units[0].connections.remove(0);
     let r = assert_only(&p, &["logic"]);
-    assert!(family(&r, "logic").worst.contains("wall-anchor"), "{}", family(&r, "logic").worst);
+    assert!(
+        family(&r, "logic").worst.contains("wall-anchor"),
+        "{}",
+        family(&r, "logic").worst
+    );
     // A stable box may host no arm.
     let mut p = plan_a();
     p.steps[1].boxes[0].mode = BoxMode::Stable;
     let r = assert_only(&p, &["logic"]);
-    assert!(family(&r, "logic").worst.contains("manipulated"), "{}", family(&r, "logic").worst);
+    assert!(
+        family(&r, "logic").worst.contains("manipulated"),
+        "{}",
+        family(&r, "logic").worst
+    );
     // A manipulated box needs an arm.
     let mut p = plan_a();
     p.steps[1].units[0].connections.remove(1);
     p.steps[1].forces.clear();
     let r = assert_only(&p, &["logic"]);
-    assert!(family(&r, "logic").worst.contains("no arm holds it"), "{}", family(&r, "logic").worst);
+    assert!(
+        family(&r, "logic").worst.contains("no arm holds it"),
+        "{}",
+        family(&r, "logic").worst
+    );
     // A free unit has no connections.
     let mut p = plan_a();
     p.steps[1].units[0].mode = UnitMode::Free;
@@ -492,13 +612,21 @@ fn logic_rules_each_break_alone() {
     p.steps[1].units[0].mode = UnitMode::AddArm;
     p.steps[1].units[0].connections.remove(0);
     let r = assert_only(&p, &["logic"]);
-    assert!(family(&r, "logic").worst.contains("chain"), "{}", family(&r, "logic").worst);
+    assert!(
+        family(&r, "logic").worst.contains("chain"),
+        "{}",
+        family(&r, "logic").worst
+    );
     // Two connections on one end.
     let mut p = plan_a();
     p.steps[1].units[0].connections[0].end = EndName::Tip;
     let r = check_plan(&p, TOL);
     assert!(failed(&r).contains(&"logic"));
-    assert!(family(&r, "logic").worst.contains("tip end holds 2"), "{}", family(&r, "logic").worst);
+    assert!(
+        family(&r, "logic").worst.contains("tip end holds 2"),
+        "{}",
+        family(&r, "logic").worst
+    );
 }
 
 #[test]
@@ -509,7 +637,11 @@ fn continuity_is_a_minimum_dwell() {
     // Letting go at knot 2 breaks n = 3 (the connection made at knot 1 must
     // be there at knots 1 and 2) ...
     let r = assert_only(&plan_release3(""), &["logic"]);
-    assert!(family(&r, "logic").worst.contains("continuity"), "{}", family(&r, "logic").worst);
+    assert!(
+        family(&r, "logic").worst.contains("continuity"),
+        "{}",
+        family(&r, "logic").worst
+    );
     // ... and is fine with n = 1.
     assert_passes(&plan_release3("[limits]\ncontinuity = 1"));
 }
@@ -521,7 +653,11 @@ fn unbalanced_force_fails_dynamics() {
     let mut p = plan_hold3("");
     p.steps[1].forces[0] = arm_force([0.0, 0.0, 6.0]);
     let r = assert_only(&p, &["dynamics"]);
-    assert!((family(&r, "dynamics").max_violation - 2.19).abs() < 1e-9, "{:?}", family(&r, "dynamics"));
+    assert!(
+        (family(&r, "dynamics").max_violation - 2.19).abs() < 1e-9,
+        "{:?}",
+        family(&r, "dynamics")
+    );
 }
 
 #[test]
@@ -531,7 +667,11 @@ fn dynamics_accepts_the_exact_trapezoid() {
     p.steps[2].boxes[0].position[2] = 0.15 + 0.5 * 2.19; // p + ½(v + v⁻)Δt, v⁻ = 2.19
     p.steps[2].boxes[0].velocity = [0.0, 0.0, 2.19];
     let r = check_plan(&p, TOL);
-    assert!(family(&r, "dynamics").max_violation < 1e-12, "{:?}", family(&r, "dynamics"));
+    assert!(
+        family(&r, "dynamics").max_violation < 1e-12,
+        "{:?}",
+        family(&r, "dynamics")
+    );
     // (the arm is no longer at the box: latching fails, dynamics holds)
     assert!(failed(&r).contains(&"latching"));
     p.steps[2].boxes[0].velocity = [0.0, 0.0, 2.0];
@@ -574,7 +714,11 @@ fn too_fast_fails_speed() {
     p.steps[1].time = 0.1;
     let r = assert_only(&p, &["speed"]);
     let d = (0.1f64 * 0.1 + 0.5 * 0.5 + 0.15 * 0.15).sqrt();
-    assert!((family(&r, "speed").max_violation - (d - 0.4)).abs() < 1e-9, "{:?}", family(&r, "speed"));
+    assert!(
+        (family(&r, "speed").max_violation - (d - 0.4)).abs() < 1e-9,
+        "{:?}",
+        family(&r, "speed")
+    );
 }
 
 #[test]
@@ -588,7 +732,11 @@ fn ground_speed_of_free_units() {
     p.steps[1].units[0].frames = straight([0.7, -0.5, 0.0], X, Z);
     // x up to 1.686 leaves the start region, which only matters at knot 0.
     let r = assert_only(&p, &["speed"]);
-    assert!((family(&r, "speed").max_violation - 0.1).abs() < 1e-9, "{:?}", family(&r, "speed"));
+    assert!(
+        (family(&r, "speed").max_violation - 0.1).abs() < 1e-9,
+        "{:?}",
+        family(&r, "speed")
+    );
 }
 
 #[test]
@@ -625,7 +773,10 @@ fn malformed_plans_fail_structure_without_panicking() {
         let r = check_plan(p, TOL);
         assert_eq!(r.families.len(), FAMILIES.len(), "{what}");
         let s = family(&r, "structure");
-        assert!(!s.passed && s.max_violation == f64::INFINITY, "{what}: {s:?}");
+        assert!(
+            !s.passed && s.max_violation == f64::INFINITY,
+            "{what}: {s:?}"
+        );
         assert!(!r.passed && r.max_violation == f64::INFINITY, "{what}");
     };
     let mut p = plan_a();
@@ -662,14 +813,24 @@ fn malformed_plans_fail_structure_without_panicking() {
     p.steps[1].units[0].connections[0].to = Target::WallAnchor { anchor: 9 };
     structure_fails(&p, "dangling anchor");
     let mut p = plan_a();
-    p.steps[1].units[0].connections[1].to =
-        Target::BoxAnchor { box_index: usize::MAX, face: 1, contact: ContactKind::Arm };
+    p.steps[1].units[0].connections[1].to = Target::BoxAnchor {
+        box_index: usize::MAX,
+        face: 1,
+        contact: ContactKind::Arm,
+    };
     structure_fails(&p, "dangling box");
     let mut p = plan_a();
-    p.steps[1].units[0].connections[1].to = Target::BoxAnchor { box_index: 0, face: 7, contact: ContactKind::Arm };
+    p.steps[1].units[0].connections[1].to = Target::BoxAnchor {
+        box_index: 0,
+        face: 7,
+        contact: ContactKind::Arm,
+    };
     structure_fails(&p, "face 7");
     let mut p = plan_a();
-    p.steps[1].units[0].connections[1].to = Target::Unit { unit: 3, end: EndName::Base };
+    p.steps[1].units[0].connections[1].to = Target::Unit {
+        unit: 3,
+        end: EndName::Base,
+    };
     structure_fails(&p, "dangling unit");
     let mut p = plan_a();
     p.steps[1].forces[0].unit = 5;
@@ -758,7 +919,15 @@ fn unit_through_the_box_fails_collision() {
 /// y = 0 at height 0.1. The box is out of the way at (1.6, 0.6, 0.15).
 fn plan_two_units(x1: f64) -> Plan {
     let box_start = [1.6, 0.6, 0.15];
-    let text = scenario_toml(2, "1.0", 2, big_start(), box_start, "min = [1.4, 0.4, 0.0]\nmax = [1.8, 0.8, 0.5]", "");
+    let text = scenario_toml(
+        2,
+        "1.0",
+        2,
+        big_start(),
+        box_start,
+        "min = [1.4, 0.4, 0.0]\nmax = [1.8, 0.8, 0.5]",
+        "",
+    );
     let s = Scenario::from_toml(&text, "fixture-c").unwrap();
     let (c30, s30) = (3f64.sqrt() / 2.0, 0.5);
     let up = [c30, 0.0, s30];
@@ -777,7 +946,11 @@ fn plan_two_units(x1: f64) -> Plan {
                 let d = a[j] - a[4];
                 [apex[0] + d * down[0], 0.0, apex[2] + d * down[2]]
             };
-            let rotation = if j <= 3 { rotation(up, y_axis) } else { rotation(down, y_axis) };
+            let rotation = if j <= 3 {
+                rotation(up, y_axis)
+            } else {
+                rotation(down, y_axis)
+            };
             Frame { position, rotation }
         })
         .collect();
@@ -830,7 +1003,13 @@ fn overlap_depth_of_simple_shapes() {
     assert_eq!(overlap_depth(&[[0.5, 0.5, -2.0], [0.5, 0.5, 2.0]], &a), 0.0);
     assert!((overlap_depth(&[[0.3, 0.0, 0.0]], &a) - 0.1).abs() < 1e-12);
     // Coplanar crossing segments can be separated by their plane (touching).
-    assert_eq!(overlap_depth(&[[-1.0, 0.0, 0.0], [1.0, 0.0, 0.0]], &[[0.0, -1.0, 0.0], [0.0, 1.0, 0.0]]), 0.0);
+    assert_eq!(
+        overlap_depth(
+            &[[-1.0, 0.0, 0.0], [1.0, 0.0, 0.0]],
+            &[[0.0, -1.0, 0.0], [0.0, 1.0, 0.0]]
+        ),
+        0.0
+    );
     assert_eq!(overlap_depth(&[[f64::NAN, 0.0, 0.0]], &a), f64::INFINITY);
 }
 
@@ -893,10 +1072,24 @@ fn mutate_at(v: &mut serde_json::Value, k: &mut usize, rng: &mut Rng) -> bool {
 }
 
 fn edit(node: &mut serde_json::Value, rng: &mut Rng) {
-    let numbers = [0.0, -1.0, 1.0, 2.0, 3.0, 7.0, 0.5, 1e9, -1e300, 1e300, 4.2e-7];
+    let numbers = [
+        0.0, -1.0, 1.0, 2.0, 3.0, 7.0, 0.5, 1e9, -1e300, 1e300, 4.2e-7,
+    ];
     let words = [
-        "arm", "leg", "free", "stable", "manipulated", "quadruped_body", "add_arm", "add_leg", "base", "tip", "unit",
-        "box_anchor", "wall_anchor", "floor",
+        "arm",
+        "leg",
+        "free",
+        "stable",
+        "manipulated",
+        "quadruped_body",
+        "add_arm",
+        "add_leg",
+        "base",
+        "tip",
+        "unit",
+        "box_anchor",
+        "wall_anchor",
+        "floor",
     ];
     match node {
         serde_json::Value::Number(_) => {
@@ -942,14 +1135,25 @@ fn random_mutations_never_panic() {
         for _ in 0..1 + rng.below(4) {
             mutate(&mut v, &mut rng);
         }
-        let Ok(plan) = serde_json::from_value::<Plan>(v) else { continue };
+        let Ok(plan) = serde_json::from_value::<Plan>(v) else {
+            continue;
+        };
         let r = check_plan(&plan, TOL);
         assert_eq!(r.families.len(), FAMILIES.len());
         assert!(!r.max_violation.is_nan());
-        assert!(r.families.iter().all(|f| !f.max_violation.is_nan() && f.max_violation >= 0.0));
+        assert!(r
+            .families
+            .iter()
+            .all(|f| !f.max_violation.is_nan() && f.max_violation >= 0.0));
         // A panic inside a family is caught and reported as "internal error";
         // there must be none.
-        assert!(r.families.iter().all(|f| !f.worst.contains("internal error")), "{:#?}", r.families);
+        assert!(
+            r.families
+                .iter()
+                .all(|f| !f.worst.contains("internal error")),
+            "{:#?}",
+            r.families
+        );
         if !family(&r, "structure").passed {
             failed_structure += 1;
         }
@@ -983,7 +1187,10 @@ fn random_mutations_never_panic() {
             _ => st.time = bad,
         }
         let r = check_plan(&p, TOL);
-        assert!(!family(&r, "structure").passed, "non-finite number not flagged");
+        assert!(
+            !family(&r, "structure").passed,
+            "non-finite number not flagged"
+        );
         assert!(!r.passed);
     }
 }
@@ -994,7 +1201,10 @@ fn random_mutations_never_panic() {
 fn brute_force_overlap(p: &[V3], q: &[V3]) -> f64 {
     let sub = |a: V3, b: V3| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
     let dot = |a: V3, b: V3| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    let d: Vec<V3> = q.iter().flat_map(|a| p.iter().map(move |b| sub(*a, *b))).collect();
+    let d: Vec<V3> = q
+        .iter()
+        .flat_map(|a| p.iter().map(move |b| sub(*a, *b)))
+        .collect();
     let mut nearest = f64::INFINITY;
     for i in 0..d.len() {
         for j in i + 1..d.len() {
@@ -1006,8 +1216,14 @@ fn brute_force_overlap(p: &[V3], q: &[V3]) -> f64 {
                 }
                 let a = [c[0] / len, c[1] / len, c[2] / len];
                 let b = dot(a, d[i]);
-                let hi = d.iter().map(|x| dot(a, *x) - b).fold(f64::NEG_INFINITY, f64::max);
-                let lo = d.iter().map(|x| dot(a, *x) - b).fold(f64::INFINITY, f64::min);
+                let hi = d
+                    .iter()
+                    .map(|x| dot(a, *x) - b)
+                    .fold(f64::NEG_INFINITY, f64::max);
+                let lo = d
+                    .iter()
+                    .map(|x| dot(a, *x) - b)
+                    .fold(f64::INFINITY, f64::min);
                 if hi <= 1e-12 {
                     nearest = nearest.min(b);
                 }
@@ -1031,12 +1247,27 @@ fn overlap_depth_matches_brute_force_hull() {
     let mut overlapping = 0;
     for trial in 0..300 {
         let (np, nq) = (2 + trial % 5, 3 + trial % 6);
-        let shift = [uniform() * 1.2 - 0.6, uniform() * 1.2 - 0.6, uniform() * 1.2 - 0.6];
+        let shift = [
+            uniform() * 1.2 - 0.6,
+            uniform() * 1.2 - 0.6,
+            uniform() * 1.2 - 0.6,
+        ];
         let p: Vec<V3> = (0..np).map(|_| [uniform(), uniform(), uniform()]).collect();
-        let q: Vec<V3> = (0..nq).map(|_| [uniform() + shift[0], uniform() + shift[1], uniform() + shift[2]]).collect();
+        let q: Vec<V3> = (0..nq)
+            .map(|_| {
+                [
+                    uniform() + shift[0],
+                    uniform() + shift[1],
+                    uniform() + shift[2],
+                ]
+            })
+            .collect();
         let fast = overlap_depth(&p, &q);
         let slow = brute_force_overlap(&p, &q);
-        assert!((fast - slow).abs() < 1e-9, "trial {trial}: {fast} vs {slow}\n{p:?}\n{q:?}");
+        assert!(
+            (fast - slow).abs() < 1e-9,
+            "trial {trial}: {fast} vs {slow}\n{p:?}\n{q:?}"
+        );
         if slow > 0.0 {
             overlapping += 1;
         }
@@ -1086,7 +1317,12 @@ max = [3.0, -1.2, 0.5]
     let s = Scenario::from_toml(text, "fixture-d").unwrap();
     let pb = [1.0, 0.0, 0.43];
     let a = arc();
-    let normals = [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]];
+    let normals = [
+        [1.0, 0.0, 0.0],
+        [-1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, -1.0, 0.0],
+    ];
     let legs: Vec<UnitState> = normals
         .iter()
         .enumerate()
@@ -1095,17 +1331,31 @@ max = [3.0, -1.2, 0.5]
             let p5 = [f[0] + 0.124 * n[0], f[1] + 0.124 * n[1], f[2]];
             let run = (a[5] * a[5] - pb[2] * pb[2]).sqrt();
             let foot = [p5[0] + run * n[0], p5[1] + run * n[1], 0.0];
-            let d1 = [(p5[0] - foot[0]) / a[5], (p5[1] - foot[1]) / a[5], (p5[2] - foot[2]) / a[5]];
+            let d1 = [
+                (p5[0] - foot[0]) / a[5],
+                (p5[1] - foot[1]) / a[5],
+                (p5[2] - foot[2]) / a[5],
+            ];
             let d2 = [-n[0], -n[1], 0.0];
             let b = cross([0.0, 0.0, 1.0], *n);
             let frames = (0..8)
                 .map(|j| {
                     if j <= 5 {
-                        let p = [foot[0] + a[j] * d1[0], foot[1] + a[j] * d1[1], foot[2] + a[j] * d1[2]];
-                        Frame { position: p, rotation: rotation(if j <= 4 { d1 } else { d2 }, b) }
+                        let p = [
+                            foot[0] + a[j] * d1[0],
+                            foot[1] + a[j] * d1[1],
+                            foot[2] + a[j] * d1[2],
+                        ];
+                        Frame {
+                            position: p,
+                            rotation: rotation(if j <= 4 { d1 } else { d2 }, b),
+                        }
                     } else {
                         let d = a[j] - a[5];
-                        Frame { position: [p5[0] + d * d2[0], p5[1] + d * d2[1], p5[2]], rotation: rotation(d2, b) }
+                        Frame {
+                            position: [p5[0] + d * d2[0], p5[1] + d * d2[1], p5[2]],
+                            rotation: rotation(d2, b),
+                        }
                     }
                 })
                 .collect();
@@ -1114,7 +1364,11 @@ max = [3.0, -1.2, 0.5]
                 frames,
                 connections: vec![Connection {
                     end: EndName::Tip,
-                    to: Target::BoxAnchor { box_index: 0, face, contact: ContactKind::Leg },
+                    to: Target::BoxAnchor {
+                        box_index: 0,
+                        face,
+                        contact: ContactKind::Leg,
+                    },
                 }],
                 ground_contact: vec![EndName::Base],
             }
@@ -1135,7 +1389,9 @@ max = [3.0, -1.2, 0.5]
         time: 0.0,
         dt: Some(1.0),
         boxes: vec![box_at([1.0, 0.0, 0.15], BoxMode::Stable)],
-        units: (0..4).map(|l| free_unit(straight([0.0, -1.3 - 0.2 * l as f64, 0.0], X, Z))).collect(),
+        units: (0..4)
+            .map(|l| free_unit(straight([0.0, -1.3 - 0.2 * l as f64, 0.0], X, Z)))
+            .collect(),
         forces: Vec::new(),
     };
     let k1 = Step {
@@ -1149,8 +1405,17 @@ max = [3.0, -1.2, 0.5]
     envelope(s, vec![k0, k1])
 }
 
-const LEG_FAMILIES: [&str; 9] =
-    ["structure", "logic", "initial", "kinematics", "latching", "regions", "collision", "forces", "moments"];
+const LEG_FAMILIES: [&str; 9] = [
+    "structure",
+    "logic",
+    "initial",
+    "kinematics",
+    "latching",
+    "regions",
+    "collision",
+    "forces",
+    "moments",
+];
 
 fn failed_among(p: &Plan) -> Vec<String> {
     let r = check_plan(p, TOL);
@@ -1176,7 +1441,12 @@ fn leg_forces_friction_swing_and_moments() {
     // Outward push of 1 N on every foot: moments still cancel, but
     // 1 > μ·f_z = 0.6 · 1.22625 = 0.73575.
     let mut p = plan_quadruped();
-    for (f, n) in p.steps[1].forces.iter_mut().zip([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]]) {
+    for (f, n) in
+        p.steps[1]
+            .forces
+            .iter_mut()
+            .zip([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
+    {
         f.force[0] = n[0];
         f.force[1] = n[1];
     }
@@ -1187,7 +1457,11 @@ fn leg_forces_friction_swing_and_moments() {
     let mut p = plan_quadruped();
     p.steps[1].units[2].ground_contact.clear();
     let bad = failed_among(&p);
-    assert!(bad.iter().any(|b| b.starts_with("forces: 1.22625") && b.contains("not on the ground")), "{bad:?}");
+    assert!(
+        bad.iter()
+            .any(|b| b.starts_with("forces: 1.22625") && b.contains("not on the ground")),
+        "{bad:?}"
+    );
     // Unequal legs: the moments no longer cancel.
     let mut p = plan_quadruped();
     p.steps[1].forces[0].force[2] = MG / 2.0;
@@ -1215,7 +1489,11 @@ fn quadruped_needs_four_legs() {
     assert!(bad.len() == 1 && bad[0].starts_with("logic"), "{bad:?}");
     // Back to a complete body, but one leg listed as an arm contact.
     let mut p = plan_quadruped();
-    p.steps[1].units[0].connections[0].to = Target::BoxAnchor { box_index: 0, face: 0, contact: ContactKind::Arm };
+    p.steps[1].units[0].connections[0].to = Target::BoxAnchor {
+        box_index: 0,
+        face: 0,
+        contact: ContactKind::Arm,
+    };
     p.steps[1].forces[0].kind = ContactKind::Arm;
     p.steps[1].forces[0].latch_moment = Some([0.0; 3]);
     assert!(failed_among(&p).iter().any(|b| b.starts_with("logic")));
@@ -1230,12 +1508,26 @@ fn add_arm_chains() {
         let st = &mut p.steps[1];
         st.units[0].mode = UnitMode::Arm;
         st.units[0].connections = vec![
-            Connection { end: EndName::Base, to: Target::WallAnchor { anchor: 0 } },
-            Connection { end: EndName::Tip, to: Target::Unit { unit: 1, end: EndName::Base } },
+            Connection {
+                end: EndName::Base,
+                to: Target::WallAnchor { anchor: 0 },
+            },
+            Connection {
+                end: EndName::Tip,
+                to: Target::Unit {
+                    unit: 1,
+                    end: EndName::Base,
+                },
+            },
         ];
         st.units[1].mode = UnitMode::AddArm;
-        st.units[1].connections =
-            vec![Connection { end: EndName::Base, to: Target::Unit { unit: 0, end: EndName::Tip } }];
+        st.units[1].connections = vec![Connection {
+            end: EndName::Base,
+            to: Target::Unit {
+                unit: 0,
+                end: EndName::Tip,
+            },
+        }];
         p
     };
     let logic = |p: &Plan| family(&check_plan(p, TOL), "logic").clone();
@@ -1245,7 +1537,10 @@ fn add_arm_chains() {
     let mut p = chained();
     p.steps[1].units[1].connections.clear();
     let l = logic(&p);
-    assert!(!l.passed && l.worst.contains("does not list the connection back"), "{l:?}");
+    assert!(
+        !l.passed && l.worst.contains("does not list the connection back"),
+        "{l:?}"
+    );
     // Two arms chained to each other.
     let mut p = chained();
     p.steps[1].units[1].mode = UnitMode::Arm;

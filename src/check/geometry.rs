@@ -2,10 +2,15 @@
 //! `collision`, `speed`, `goal`.
 
 use super::separation::overlap_depth;
-use super::v3::{add, col, det, dist, finite, g, gv, max_abs_diff, neg, norm, orthonormality_error, scale, sub, unit, V3};
+use super::v3::{
+    add, col, det, dist, finite, g, gv, max_abs_diff, neg, norm, orthonormality_error, scale, sub,
+    unit, V3,
+};
 use super::{box_mode_name, mode_name, Acc, Ctx};
 use crate::formulation::{BoxMode, EndName, Target, UnitMode};
-use crate::model::{corner_offsets, face_offset, End, Polytope, FACE_NAMES, FACE_NORMALS, FRAMES, LINKS};
+use crate::model::{
+    corner_offsets, face_offset, End, Polytope, FACE_NAMES, FACE_NORMALS, FRAMES, LINKS,
+};
 use crate::output::plan::Frame;
 use crate::scenario::{GoalMode, JointAxis};
 
@@ -36,16 +41,34 @@ pub(crate) fn end_position(frames: &[Frame], end: End) -> V3 {
 }
 
 pub(crate) fn initial(ctx: &Ctx, acc: &mut Acc) {
-    let Some(step) = ctx.steps().first() else { return };
+    let Some(step) = ctx.steps().first() else {
+        return;
+    };
     for (b, (bs, spec)) in step.boxes.iter().zip(&ctx.s.boxes).enumerate() {
         acc.add(dist(bs.position, spec.start), || {
-            format!("knot 0, box {b}: position {} vs start {}", gv(bs.position), gv(spec.start))
+            format!(
+                "knot 0, box {b}: position {} vs start {}",
+                gv(bs.position),
+                gv(spec.start)
+            )
         });
-        acc.add(norm(bs.velocity), || format!("knot 0, box {b}: velocity {} (must be 0)", gv(bs.velocity)));
-        acc.rule(bs.mode != BoxMode::Stable, || format!("knot 0, box {b}: mode {} (must be stable)", box_mode_name(bs.mode)));
+        acc.add(norm(bs.velocity), || {
+            format!("knot 0, box {b}: velocity {} (must be 0)", gv(bs.velocity))
+        });
+        acc.rule(bs.mode != BoxMode::Stable, || {
+            format!(
+                "knot 0, box {b}: mode {} (must be stable)",
+                box_mode_name(bs.mode)
+            )
+        });
     }
     for (l, u) in step.units.iter().enumerate() {
-        acc.rule(u.mode != UnitMode::Free, || format!("knot 0, unit {l}: mode {} (must be free)", mode_name(u.mode)));
+        acc.rule(u.mode != UnitMode::Free, || {
+            format!(
+                "knot 0, unit {l}: mode {} (must be free)",
+                mode_name(u.mode)
+            )
+        });
         if let Some(start) = &ctx.start {
             for (j, f) in u.frames.iter().enumerate() {
                 acc.add(outside(start, f.position), || {
@@ -68,15 +91,24 @@ pub(crate) fn kinematics(ctx: &Ctx, acc: &mut Acc) {
             let at = |what: String| format!("knot {t}, unit {l}, {what}");
             for (j, f) in fr.iter().enumerate() {
                 let e = orthonormality_error(&f.rotation);
-                acc.add(e, || at(format!("frame {j}: rotation not orthonormal (|RᵀR − I| = {})", g(e))));
+                acc.add(e, || {
+                    at(format!(
+                        "frame {j}: rotation not orthonormal (|RᵀR − I| = {})",
+                        g(e)
+                    ))
+                });
                 let d = det(&f.rotation);
-                acc.add((d - 1.0).abs(), || at(format!("frame {j}: det R = {} (must be +1)", g(d))));
+                acc.add((d - 1.0).abs(), || {
+                    at(format!("frame {j}: det R = {} (must be +1)", g(d)))
+                });
             }
             for j in 0..LINKS {
                 let Some(len) = ctx.link(j) else { continue };
                 let v = sub(fr[j + 1].position, fr[j].position);
                 let n = norm(v);
-                acc.add((n - len).abs(), || at(format!("link {j}: length {} vs {}", g(n), g(len))));
+                acc.add((n - len).abs(), || {
+                    at(format!("link {j}: length {} vs {}", g(n), g(len)))
+                });
                 let x = col(&fr[j].rotation, 0);
                 let e = norm(sub(v, scale(x, len)));
                 acc.add(e, || {
@@ -90,7 +122,9 @@ pub(crate) fn kinematics(ctx: &Ctx, acc: &mut Acc) {
                 });
             }
             for k in 1..LINKS {
-                let Some(axis) = axes.get(k - 1) else { continue };
+                let Some(axis) = axes.get(k - 1) else {
+                    continue;
+                };
                 let (a, b) = (&fr[k - 1].rotation, &fr[k].rotation);
                 let (c, which) = match axis {
                     JointAxis::Twist => (0, "twist: link axes x"),
@@ -98,11 +132,17 @@ pub(crate) fn kinematics(ctx: &Ctx, acc: &mut Acc) {
                 };
                 let e = norm(sub(col(a, c), col(b, c)));
                 acc.add(e, || {
-                    at(format!("joint {k} ({which} of frames {} and {k} differ by {})", k - 1, g(e)))
+                    at(format!(
+                        "joint {k} ({which} of frames {} and {k} differ by {})",
+                        k - 1,
+                        g(e)
+                    ))
                 });
             }
             let e = max_abs_diff(&fr[FRAMES - 1].rotation, &fr[FRAMES - 2].rotation);
-            acc.add(e, || at(format!("frame 7 rotation differs from frame 6 by {}", g(e))));
+            acc.add(e, || {
+                at(format!("frame 7 rotation differs from frame 6 by {}", g(e)))
+            });
         }
     }
 }
@@ -120,11 +160,21 @@ pub(crate) fn latching(ctx: &Ctx, acc: &mut Acc) {
                 let at = |what: String| format!("knot {t}, unit {l}, {} end: {what}", end.name());
                 let (target, dir, name): (V3, V3, String) = match c.to {
                     Target::WallAnchor { anchor } => {
-                        let Some(a) = s.anchors.get(anchor) else { continue };
-                        (a.position, neg(unit(a.normal)), format!("wall anchor {}", a.name))
+                        let Some(a) = s.anchors.get(anchor) else {
+                            continue;
+                        };
+                        (
+                            a.position,
+                            neg(unit(a.normal)),
+                            format!("wall anchor {}", a.name),
+                        )
                     }
-                    Target::BoxAnchor { box_index, face, .. } => {
-                        let (Some(bs), Some(spec)) = (ctx.box_state(t, box_index), s.boxes.get(box_index)) else {
+                    Target::BoxAnchor {
+                        box_index, face, ..
+                    } => {
+                        let (Some(bs), Some(spec)) =
+                            (ctx.box_state(t, box_index), s.boxes.get(box_index))
+                        else {
                             continue;
                         };
                         if face >= FACE_NORMALS.len() {
@@ -139,13 +189,30 @@ pub(crate) fn latching(ctx: &Ctx, acc: &mut Acc) {
                     Target::Unit { unit: m, end: f } => {
                         let Some(fm) = ctx.frames(t, m) else { continue };
                         let fe = End::from(f);
-                        (end_position(fm, fe), neg(outward(fm, fe)), format!("unit {m} {} end", fe.name()))
+                        (
+                            end_position(fm, fe),
+                            neg(outward(fm, fe)),
+                            format!("unit {m} {} end", fe.name()),
+                        )
                     }
                 };
                 let e = dist(p, target);
-                acc.add(e, || at(format!("position {} vs {name} at {} ({} m apart)", gv(p), gv(target), g(e))));
+                acc.add(e, || {
+                    at(format!(
+                        "position {} vs {name} at {} ({} m apart)",
+                        gv(p),
+                        gv(target),
+                        g(e)
+                    ))
+                });
                 let e = dist(out, dir);
-                acc.add(e, || at(format!("outward direction {} vs {} for {name}", gv(out), gv(dir))));
+                acc.add(e, || {
+                    at(format!(
+                        "outward direction {} vs {} for {name}",
+                        gv(out),
+                        gv(dir)
+                    ))
+                });
             }
         }
     }
@@ -156,11 +223,13 @@ pub(crate) fn latching(ctx: &Ctx, acc: &mut Acc) {
 fn floor_gap(ctx: &Ctx, pts: &[V3], bottom: f64) -> Option<(f64, usize)> {
     let mut best: Option<(f64, usize)> = None;
     for (r, (poly, floor)) in ctx.regions.iter().zip(&ctx.floors).enumerate() {
-        let (Some(poly), Some(floor)) = (poly, floor) else { continue };
+        let (Some(poly), Some(floor)) = (poly, floor) else {
+            continue;
+        };
         let inside = pts.iter().map(|p| outside(poly, *p)).fold(0.0, f64::max);
         let v = inside.max((bottom - floor).abs());
         let v = if v.is_nan() { f64::INFINITY } else { v };
-        if best.map_or(true, |(b, _)| v < b) {
+        if best.is_none_or(|(b, _)| v < b) {
             best = Some((v, r));
         }
     }
@@ -173,13 +242,22 @@ pub(crate) fn regions(ctx: &Ctx, acc: &mut Acc) {
     if usable.is_empty() {
         return; // reported by `structure`
     }
-    let in_some = |p: V3| usable.iter().map(|r| outside(r, p)).fold(f64::INFINITY, f64::min);
+    let in_some = |p: V3| {
+        usable
+            .iter()
+            .map(|r| outside(r, p))
+            .fold(f64::INFINITY, f64::min)
+    };
     for (t, step) in ctx.steps().iter().enumerate() {
         for (l, u) in step.units.iter().enumerate() {
             for (j, f) in u.frames.iter().enumerate() {
                 let v = in_some(f.position);
                 acc.add(v, || {
-                    format!("knot {t}, unit {l}, frame {j}: {} is {} m outside every region", gv(f.position), g(v))
+                    format!(
+                        "knot {t}, unit {l}, frame {j}: {} is {} m outside every region",
+                        gv(f.position),
+                        g(v)
+                    )
                 });
             }
             let mut standing: Vec<EndName> = u.ground_contact.clone();
@@ -207,7 +285,11 @@ pub(crate) fn regions(ctx: &Ctx, acc: &mut Acc) {
         }
         for (b, (bs, spec)) in step.boxes.iter().zip(&s.boxes).enumerate() {
             let cs = corners(spec.size, bs.position);
-            let named = s.regions.iter().position(|r| r.name == bs.region).and_then(|r| ctx.regions[r].as_ref());
+            let named = s
+                .regions
+                .iter()
+                .position(|r| r.name == bs.region)
+                .and_then(|r| ctx.regions[r].as_ref());
             let v = match named {
                 Some(poly) => cs.iter().map(|c| outside(poly, *c)).fold(0.0, f64::max),
                 None => usable
@@ -220,7 +302,11 @@ pub(crate) fn regions(ctx: &Ctx, acc: &mut Acc) {
                     "knot {t}, box {b} at {}: a corner is {} m outside {}",
                     gv(bs.position),
                     g(v),
-                    if named.is_some() { format!("its region \"{}\"", bs.region) } else { "every region".into() }
+                    if named.is_some() {
+                        format!("its region \"{}\"", bs.region)
+                    } else {
+                        "every region".into()
+                    }
                 )
             });
             if bs.mode == BoxMode::Stable {
@@ -263,17 +349,32 @@ pub(crate) fn collision(ctx: &Ctx, acc: &mut Acc) {
         for (i, (l1, p1)) in units.iter().enumerate() {
             for (l2, p2) in &units[i + 1..] {
                 let v = overlap_depth(p1, p2);
-                acc.add(v, || format!("knot {t}, unit {l1} vs unit {l2}: hulls overlap (half penetration {} m)", g(v)));
+                acc.add(v, || {
+                    format!(
+                        "knot {t}, unit {l1} vs unit {l2}: hulls overlap (half penetration {} m)",
+                        g(v)
+                    )
+                });
             }
             for (b, q) in &boxes {
                 let v = overlap_depth(p1, q);
-                acc.add(v, || format!("knot {t}, unit {l1} vs box {b}: hulls overlap (half penetration {} m)", g(v)));
+                acc.add(v, || {
+                    format!(
+                        "knot {t}, unit {l1} vs box {b}: hulls overlap (half penetration {} m)",
+                        g(v)
+                    )
+                });
             }
         }
         for (i, (b1, q1)) in boxes.iter().enumerate() {
             for (b2, q2) in &boxes[i + 1..] {
                 let v = overlap_depth(q1, q2);
-                acc.add(v, || format!("knot {t}, box {b1} vs box {b2}: boxes overlap (half penetration {} m)", g(v)));
+                acc.add(v, || {
+                    format!(
+                        "knot {t}, box {b1} vs box {b2}: boxes overlap (half penetration {} m)",
+                        g(v)
+                    )
+                });
             }
         }
     }
@@ -285,7 +386,9 @@ pub(crate) fn speed(ctx: &Ctx, acc: &mut Acc) {
     for t in 0..steps.len().saturating_sub(1) {
         let dt = ctx.dt(t);
         for l in 0..steps[t].units.len() {
-            let (Some(a), Some(b)) = (ctx.frames(t, l), ctx.frames(t + 1, l)) else { continue };
+            let (Some(a), Some(b)) = (ctx.frames(t, l), ctx.frames(t + 1, l)) else {
+                continue;
+            };
             for j in 0..FRAMES {
                 let d = dist(a[j].position, b[j].position);
                 let v = d - lim.point_speed * dt;
@@ -318,19 +421,30 @@ pub(crate) fn speed(ctx: &Ctx, acc: &mut Acc) {
 }
 
 pub(crate) fn goal(ctx: &Ctx, acc: &mut Acc) {
-    let Some(step) = ctx.steps().last() else { return };
+    let Some(step) = ctx.steps().last() else {
+        return;
+    };
     let t = ctx.steps().len() - 1;
     for (b, (bs, spec)) in step.boxes.iter().zip(&ctx.s.boxes).enumerate() {
         if spec.goal.required {
             if let Some(poly) = ctx.goals.get(b).and_then(|p| p.as_ref()) {
                 let cs = corners(spec.size, bs.position);
                 let v = cs.iter().map(|c| outside(poly, *c)).fold(0.0, f64::max);
-                acc.add(v, || format!("knot {t}, box {b} at {}: a corner is {} m outside the goal", gv(bs.position), g(v)));
+                acc.add(v, || {
+                    format!(
+                        "knot {t}, box {b} at {}: a corner is {} m outside the goal",
+                        gv(bs.position),
+                        g(v)
+                    )
+                });
             }
         }
         if spec.goal.mode == GoalMode::Stable {
             acc.rule(bs.mode != BoxMode::Stable, || {
-                format!("knot {t}, box {b}: mode {} at the end (goal requires stable)", box_mode_name(bs.mode))
+                format!(
+                    "knot {t}, box {b}: mode {} at the end (goal requires stable)",
+                    box_mode_name(bs.mode)
+                )
             });
         }
     }

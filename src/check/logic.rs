@@ -19,7 +19,11 @@ fn end_name(e: EndName) -> &'static str {
 fn describe(t: &Target) -> String {
     match *t {
         Target::WallAnchor { anchor } => format!("wall anchor {anchor}"),
-        Target::BoxAnchor { box_index, face, contact } => format!(
+        Target::BoxAnchor {
+            box_index,
+            face,
+            contact,
+        } => format!(
             "box {box_index} face {} ({})",
             FACE_NAMES.get(face).copied().unwrap_or("?"),
             match contact {
@@ -60,25 +64,51 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
             let at = |what: String| format!("knot {t}, unit {l} ({}): {what}", mode_name(u.mode));
             for e in [EndName::Base, EndName::Tip] {
                 let n = u.connections.iter().filter(|c| c.end == e).count();
-                acc.rule(n > 1, || at(format!("{} end holds {n} connections", end_name(e))));
+                acc.rule(n > 1, || {
+                    at(format!("{} end holds {n} connections", end_name(e)))
+                });
             }
-            let walls = u.connections.iter().filter(|c| matches!(c.to, Target::WallAnchor { .. })).count();
-            let box_conns: Vec<&Connection> =
-                u.connections.iter().filter(|c| matches!(c.to, Target::BoxAnchor { .. })).collect();
+            let walls = u
+                .connections
+                .iter()
+                .filter(|c| matches!(c.to, Target::WallAnchor { .. }))
+                .count();
+            let box_conns: Vec<&Connection> = u
+                .connections
+                .iter()
+                .filter(|c| matches!(c.to, Target::BoxAnchor { .. }))
+                .collect();
             let legs = box_conns
                 .iter()
-                .filter(|c| matches!(c.to, Target::BoxAnchor { contact: ContactKind::Leg, .. }))
+                .filter(|c| {
+                    matches!(
+                        c.to,
+                        Target::BoxAnchor {
+                            contact: ContactKind::Leg,
+                            ..
+                        }
+                    )
+                })
                 .count();
-            acc.rule(box_conns.len() > 1, || at(format!("holds {} box anchors (at most 1)", box_conns.len())));
+            acc.rule(box_conns.len() > 1, || {
+                at(format!("holds {} box anchors (at most 1)", box_conns.len()))
+            });
             match u.mode {
                 UnitMode::Free => acc.rule(!u.connections.is_empty(), || {
-                    at(format!("a free unit has {} connections (none allowed)", u.connections.len()))
+                    at(format!(
+                        "a free unit has {} connections (none allowed)",
+                        u.connections.len()
+                    ))
                 }),
                 UnitMode::Arm => acc.rule(walls != 1, || {
-                    at(format!("an arm has {walls} wall-anchor connections (exactly 1)"))
+                    at(format!(
+                        "an arm has {walls} wall-anchor connections (exactly 1)"
+                    ))
                 }),
                 UnitMode::Leg => acc.rule(legs != 1, || {
-                    at(format!("a leg has {legs} leg connections to a box (exactly 1)"))
+                    at(format!(
+                        "a leg has {legs} leg connections to a box (exactly 1)"
+                    ))
                 }),
                 UnitMode::AddArm | UnitMode::AddLeg => {}
             }
@@ -87,10 +117,19 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                 match c.to {
                     Target::WallAnchor { anchor } => {
                         anchor_holders.entry(anchor).or_default().push((l, c.end));
-                        acc.rule(u.mode != UnitMode::Arm, || at(format!("{}: only an arm latches to a wall anchor", conn())));
+                        acc.rule(u.mode != UnitMode::Arm, || {
+                            at(format!("{}: only an arm latches to a wall anchor", conn()))
+                        });
                     }
-                    Target::BoxAnchor { box_index, face, contact } => {
-                        face_holders.entry((box_index, face)).or_default().push((l, c.end, contact));
+                    Target::BoxAnchor {
+                        box_index,
+                        face,
+                        contact,
+                    } => {
+                        face_holders
+                            .entry((box_index, face))
+                            .or_default()
+                            .push((l, c.end, contact));
                         let bm = boxes.get(box_index).map(|b| b.mode);
                         match contact {
                             ContactKind::Leg => {
@@ -101,7 +140,12 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                                         bm.map(box_mode_name).unwrap_or("?")
                                     ))
                                 });
-                                acc.rule(u.mode != UnitMode::Leg, || at(format!("{}: a leg connection needs a unit in leg mode", conn())));
+                                acc.rule(u.mode != UnitMode::Leg, || {
+                                    at(format!(
+                                        "{}: a leg connection needs a unit in leg mode",
+                                        conn()
+                                    ))
+                                });
                             }
                             ContactKind::Arm => {
                                 acc.rule(bm.is_some() && bm != Some(BoxMode::Manipulated), || {
@@ -112,7 +156,10 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                                     ))
                                 });
                                 acc.rule(!is_arm_family(u.mode), || {
-                                    at(format!("{}: an arm connection needs a unit in arm or add_arm mode", conn()))
+                                    at(format!(
+                                        "{}: an arm connection needs a unit in arm or add_arm mode",
+                                        conn()
+                                    ))
                                 });
                             }
                         }
@@ -124,10 +171,18 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                         }
                         if let Some(other) = units.get(m) {
                             let back = other.connections.iter().any(|k| {
-                                k.end == f && k.to == Target::Unit { unit: l, end: c.end }
+                                k.end == f
+                                    && k.to
+                                        == Target::Unit {
+                                            unit: l,
+                                            end: c.end,
+                                        }
                             });
                             acc.rule(!back, || {
-                                at(format!("{}: unit {m} does not list the connection back", conn()))
+                                at(format!(
+                                    "{}: unit {m} does not list the connection back",
+                                    conn()
+                                ))
                             });
                             let (a, b) = (u.mode, other.mode);
                             let ok = (is_arm_family(a)
@@ -160,7 +215,10 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
         }
         for (&w, holders) in &anchor_holders {
             acc.rule(holders.len() > 1, || {
-                format!("knot {t}: wall anchor {w} held by {} unit ends (at most 1)", holders.len())
+                format!(
+                    "knot {t}: wall anchor {w} held by {} unit ends (at most 1)",
+                    holders.len()
+                )
             });
         }
         for (b, bs) in boxes.iter().enumerate() {
@@ -169,18 +227,27 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                 .filter(|((bb, _), _)| *bb == b)
                 .flat_map(|((_, f), h)| h.iter().map(move |&(_, _, k)| (*f, k)))
                 .collect();
-            let at = |what: String| format!("knot {t}, box {b} ({}): {what}", box_mode_name(bs.mode));
+            let at =
+                |what: String| format!("knot {t}, box {b} ({}): {what}", box_mode_name(bs.mode));
             match bs.mode {
                 BoxMode::Stable | BoxMode::Free => acc.rule(!on_box.is_empty(), || {
                     at(format!("{} unit ends latched (none allowed)", on_box.len()))
                 }),
-                BoxMode::Manipulated => acc.rule(!on_box.iter().any(|&(_, k)| k == ContactKind::Arm), || {
-                    at("no arm holds it".into())
-                }),
+                BoxMode::Manipulated => acc
+                    .rule(!on_box.iter().any(|&(_, k)| k == ContactKind::Arm), || {
+                        at("no arm holds it".into())
+                    }),
                 BoxMode::QuadrupedBody => {
                     for face in 0..BOX_FACES {
-                        let leg = on_box.iter().any(|&(f, k)| f == face && k == ContactKind::Leg);
-                        acc.rule(!leg, || at(format!("face {} holds no leg (all 4 must)", FACE_NAMES[face])));
+                        let leg = on_box
+                            .iter()
+                            .any(|&(f, k)| f == face && k == ContactKind::Leg);
+                        acc.rule(!leg, || {
+                            at(format!(
+                                "face {} holds no leg (all 4 must)",
+                                FACE_NAMES[face]
+                            ))
+                        });
                     }
                 }
             }
@@ -194,7 +261,12 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
             let neighbours = |l: usize| -> Vec<usize> {
                 units
                     .get(l)
-                    .map(|u| unit_links(u).map(|(_, m, _)| m).filter(|&m| m != l && member(m)).collect())
+                    .map(|u| {
+                        unit_links(u)
+                            .map(|(_, m, _)| m)
+                            .filter(|&m| m != l && member(m))
+                            .collect()
+                    })
                     .unwrap_or_default()
             };
             let mut seen = vec![false; units.len()];
@@ -216,7 +288,11 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                     i += 1;
                 }
                 comp.sort_unstable();
-                let roots: Vec<usize> = comp.iter().copied().filter(|&l| mode_of(l) == Some(root)).collect();
+                let roots: Vec<usize> = comp
+                    .iter()
+                    .copied()
+                    .filter(|&l| mode_of(l) == Some(root))
+                    .collect();
                 acc.rule(roots.len() != 1, || {
                     format!(
                         "knot {t}: {family} chain of units {comp:?} has {} units in {} mode at its root (exactly 1)",
@@ -242,8 +318,13 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                     }
                     for &l in &comp {
                         let Some(&dl) = depth.get(&l) else { continue };
-                        let has_follower = neighbours(l).iter().any(|m| depth.get(m) == Some(&(dl + 1)));
-                        let holds_box = units[l].connections.iter().any(|c| matches!(c.to, Target::BoxAnchor { .. }));
+                        let has_follower = neighbours(l)
+                            .iter()
+                            .any(|m| depth.get(m) == Some(&(dl + 1)));
+                        let holds_box = units[l]
+                            .connections
+                            .iter()
+                            .any(|c| matches!(c.to, Target::BoxAnchor { .. }));
                         acc.rule(has_follower && holds_box, || {
                             format!("knot {t}, unit {l}: has an add_arm attached and holds a box (rule 11)")
                         });

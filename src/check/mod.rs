@@ -51,7 +51,9 @@ pub fn check_plan(plan: &Plan, tolerance: f64) -> CheckReport {
         // as an infinite violation of the family rather than a panic.
         let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(&ctx, &mut acc)));
         if outcome.is_err() {
-            acc.add(f64::INFINITY, || format!("internal error of the `{name}` check (please report)"));
+            acc.add(f64::INFINITY, || {
+                format!("internal error of the `{name}` check (please report)")
+            });
         }
         acc.finish(tolerance)
     };
@@ -67,10 +69,7 @@ pub fn check_plan(plan: &Plan, tolerance: f64) -> CheckReport {
     families.push(run("dynamics", false, &physics::dynamics));
     families.push(run("speed", false, &geometry::speed));
     families.push(run("goal", false, &geometry::goal));
-    let max_violation = families
-        .iter()
-        .map(|f| f.max_violation)
-        .fold(0.0, f64::max);
+    let max_violation = families.iter().map(|f| f.max_violation).fold(0.0, f64::max);
     CheckReport {
         passed: families.iter().all(|f| f.passed),
         max_violation,
@@ -90,7 +89,13 @@ pub(crate) struct Acc {
 
 impl Acc {
     fn new(name: &'static str, counted: bool) -> Acc {
-        Acc { name, counted, max: 0.0, worst: String::new(), count: 0 }
+        Acc {
+            name,
+            counted,
+            max: 0.0,
+            worst: String::new(),
+            count: 0,
+        }
     }
 
     /// Records a violation `v` (≤ 0 when the constraint holds; NaN counts as ∞).
@@ -114,7 +119,11 @@ impl Acc {
     }
 
     fn finish(self, tolerance: f64) -> FamilyCheck {
-        let mut worst = if self.max > 0.0 { self.worst } else { "none".to_string() };
+        let mut worst = if self.max > 0.0 {
+            self.worst
+        } else {
+            "none".to_string()
+        };
         if self.counted && self.count > 1 {
             worst.push_str(&format!(" (and {} more)", self.count - 1));
         }
@@ -145,8 +154,11 @@ pub(crate) struct Ctx<'a> {
 impl<'a> Ctx<'a> {
     fn new(plan: &'a Plan) -> Ctx<'a> {
         let s = &plan.scenario;
-        let regions: Vec<Option<Polytope>> =
-            s.regions.iter().map(|r| Polytope::from_shape(&r.shape).ok()).collect();
+        let regions: Vec<Option<Polytope>> = s
+            .regions
+            .iter()
+            .map(|r| Polytope::from_shape(&r.shape).ok())
+            .collect();
         let floors = s
             .regions
             .iter()
@@ -156,9 +168,20 @@ impl<'a> Ctx<'a> {
                 _ => None,
             })
             .collect();
-        let goals = s.boxes.iter().map(|b| Polytope::from_shape(&b.goal.shape).ok()).collect();
+        let goals = s
+            .boxes
+            .iter()
+            .map(|b| Polytope::from_shape(&b.goal.shape).ok())
+            .collect();
         let start = Polytope::from_shape(&s.units.start_region).ok();
-        Ctx { plan, s, regions, floors, goals, start }
+        Ctx {
+            plan,
+            s,
+            regions,
+            floors,
+            goals,
+            start,
+        }
     }
 
     pub fn steps(&self) -> &'a [Step] {

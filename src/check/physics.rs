@@ -12,9 +12,16 @@ use crate::output::plan::{ContactForce, UnitState};
 
 /// The end of `units[l]` latched to the anchor a force entry names.
 fn box_end(units: &[UnitState], f: &ContactForce) -> Option<End> {
-    let want = Target::BoxAnchor { box_index: f.box_index, face: f.face, contact: f.kind };
+    let want = Target::BoxAnchor {
+        box_index: f.box_index,
+        face: f.face,
+        contact: f.kind,
+    };
     let u = units.get(f.unit)?;
-    u.connections.iter().find(|c| c.to == want).map(|c| End::from(c.end))
+    u.connections
+        .iter()
+        .find(|c| c.to == want)
+        .map(|c| End::from(c.end))
 }
 
 /// The foot of a leg: its non-box end, or, through add_leg units chained there,
@@ -22,14 +29,16 @@ fn box_end(units: &[UnitState], f: &ContactForce) -> Option<End> {
 pub(crate) fn foot(units: &[UnitState], leg: usize, on_box: End) -> (usize, End) {
     let mut cur = (leg, on_box.other());
     let mut visited = vec![leg];
-    loop {
-        let Some(u) = units.get(cur.0) else { break };
+    while let Some(u) = units.get(cur.0) {
         let next = u.connections.iter().find_map(|c| match c.to {
             Target::Unit { unit, end } if End::from(c.end) == cur.1 => Some((unit, End::from(end))),
             _ => None,
         });
         match next {
-            Some((m, e)) if !visited.contains(&m) && units.get(m).is_some_and(|x| x.mode == UnitMode::AddLeg) => {
+            Some((m, e))
+                if !visited.contains(&m)
+                    && units.get(m).is_some_and(|x| x.mode == UnitMode::AddLeg) =>
+            {
                 visited.push(m);
                 cur = (m, e.other());
             }
@@ -67,22 +76,39 @@ pub(crate) fn forces(ctx: &Ctx, acc: &mut Acc) {
                     FACE_NAMES[f.face]
                 )
             };
-            acc.rule_inf(!seen.insert((f.box_index, f.face)), || at("a second force entry for this face".into()));
+            acc.rule_inf(!seen.insert((f.box_index, f.face)), || {
+                at("a second force entry for this face".into())
+            });
             let end = box_end(&step.units, f);
-            acc.rule_inf(end.is_none(), || at("no matching box_anchor connection of that unit".into()));
+            acc.rule_inf(end.is_none(), || {
+                at("no matching box_anchor connection of that unit".into())
+            });
             let n = norm(f.force);
-            acc.add(n - lim.force_max, || at(format!("‖f‖ = {} N > f_max {} N", g(n), g(lim.force_max))));
+            acc.add(n - lim.force_max, || {
+                at(format!("‖f‖ = {} N > f_max {} N", g(n), g(lim.force_max)))
+            });
             match (f.kind, f.latch_moment) {
-                (ContactKind::Arm, None) => acc.add(f64::INFINITY, || at("latch_moment missing".into())),
+                (ContactKind::Arm, None) => {
+                    acc.add(f64::INFINITY, || at("latch_moment missing".into()))
+                }
                 (ContactKind::Arm, Some(tau)) => {
                     let n = norm(tau);
                     acc.add(n - lim.latch_moment_max, || {
-                        at(format!("‖τ‖ = {} N·m > τ_max {} N·m", g(n), g(lim.latch_moment_max)))
+                        at(format!(
+                            "‖τ‖ = {} N·m > τ_max {} N·m",
+                            g(n),
+                            g(lim.latch_moment_max)
+                        ))
                     });
                 }
                 (ContactKind::Leg, tau) => {
                     let n = tau.map_or(0.0, norm);
-                    acc.add(n, || at(format!("a leg transmits no latch moment, τ = {}", gv(tau.unwrap_or([0.0; 3])))));
+                    acc.add(n, || {
+                        at(format!(
+                            "a leg transmits no latch moment, τ = {}",
+                            gv(tau.unwrap_or([0.0; 3]))
+                        ))
+                    });
                     if let Some(e) = end {
                         let (fu, fe) = foot(&step.units, f.unit, e);
                         let standing = step
@@ -123,17 +149,28 @@ pub(crate) fn moments(ctx: &Ctx, acc: &mut Acc) {
         for (b, (bs, spec)) in step.boxes.iter().zip(&s.boxes).enumerate() {
             let mut any = false;
             let mut m: V3 = [0.0; 3];
-            for f in step.forces.iter().filter(|f| f.box_index == b && indices_ok(ctx, f)) {
+            for f in step
+                .forces
+                .iter()
+                .filter(|f| f.box_index == b && indices_ok(ctx, f))
+            {
                 any = true;
                 match f.kind {
                     ContactKind::Arm => {
                         let o = face_offset(spec.size, f.face);
-                        m = add(m, add(cross(o, f.force), f.latch_moment.unwrap_or([0.0; 3])));
+                        m = add(
+                            m,
+                            add(cross(o, f.force), f.latch_moment.unwrap_or([0.0; 3])),
+                        );
                     }
                     ContactKind::Leg => {
-                        let Some(e) = box_end(&step.units, f) else { continue };
+                        let Some(e) = box_end(&step.units, f) else {
+                            continue;
+                        };
                         let (fu, fe) = foot(&step.units, f.unit, e);
-                        let Some(fr) = ctx.frames(t, fu) else { continue };
+                        let Some(fr) = ctx.frames(t, fu) else {
+                            continue;
+                        };
                         let arm = sub(fr[fe.frame()].position, bs.position);
                         m = add(m, cross(arm, f.force));
                     }
@@ -141,7 +178,9 @@ pub(crate) fn moments(ctx: &Ctx, acc: &mut Acc) {
             }
             if any {
                 let n = norm(m);
-                acc.add(n, || format!("knot {t}, box {b}: net moment {} N·m (must be 0)", gv(m)));
+                acc.add(n, || {
+                    format!("knot {t}, box {b}: net moment {} N·m (must be 0)", gv(m))
+                });
             }
         }
     }
@@ -153,12 +192,21 @@ pub(crate) fn dynamics(ctx: &Ctx, acc: &mut Acc) {
     let steps = ctx.steps();
     for (b, spec) in s.boxes.iter().enumerate() {
         for t in 0..steps.len() {
-            let Some(now) = ctx.box_state(t, b) else { continue };
+            let Some(now) = ctx.box_state(t, b) else {
+                continue;
+            };
             if now.mode == BoxMode::Stable {
                 let n = norm(now.velocity);
-                acc.add(n, || format!("knot {t}, box {b}: stable with velocity {} m/s", gv(now.velocity)));
+                acc.add(n, || {
+                    format!(
+                        "knot {t}, box {b}: stable with velocity {} m/s",
+                        gv(now.velocity)
+                    )
+                });
             }
-            let Some(next) = ctx.box_state(t + 1, b) else { continue };
+            let Some(next) = ctx.box_state(t + 1, b) else {
+                continue;
+            };
             let dt = ctx.dt(t);
             let total = steps[t]
                 .forces
@@ -181,7 +229,11 @@ pub(crate) fn dynamics(ctx: &Ctx, acc: &mut Acc) {
                     g(e)
                 )
             });
-            let v_expect = if next.mode == BoxMode::Stable { [0.0; 3] } else { v_minus };
+            let v_expect = if next.mode == BoxMode::Stable {
+                [0.0; 3]
+            } else {
+                v_minus
+            };
             let e = dist(next.velocity, v_expect);
             acc.add(e, || {
                 format!(
@@ -189,7 +241,11 @@ pub(crate) fn dynamics(ctx: &Ctx, acc: &mut Acc) {
                     t + 1,
                     gv(next.velocity),
                     gv(v_expect),
-                    if next.mode == BoxMode::Stable { " (landed: must be 0)" } else { " from v + a·Δt" }
+                    if next.mode == BoxMode::Stable {
+                        " (landed: must be 0)"
+                    } else {
+                        " from v + a·Δt"
+                    }
                 )
             });
         }

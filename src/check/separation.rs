@@ -31,7 +31,11 @@ pub fn overlap_depth(p: &[V3], q: &[V3]) -> f64 {
     }
     let p = dedup(p);
     let q = dedup(q);
-    let scale = p.iter().chain(&q).flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    let scale = p
+        .iter()
+        .chain(&q)
+        .flatten()
+        .fold(0.0f64, |m, x| m.max(x.abs()));
     let tiny = 1e-12 * (1.0 + scale * scale);
     // h(u) and h(−u) in one pass.
     let support = |u: V3| {
@@ -63,9 +67,16 @@ pub fn overlap_depth(p: &[V3], q: &[V3]) -> f64 {
     // Quick certificates first: the axes and the centroid difference.
     let centroid = |s: &[V3]| {
         let n = s.len() as f64;
-        s.iter().fold([0.0; 3], |c, x| [c[0] + x[0] / n, c[1] + x[1] / n, c[2] + x[2] / n])
+        s.iter().fold([0.0; 3], |c, x| {
+            [c[0] + x[0] / n, c[1] + x[1] / n, c[2] + x[2] / n]
+        })
     };
-    for c in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], sub(centroid(&q), centroid(&p))] {
+    for c in [
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        sub(centroid(&q), centroid(&p)),
+    ] {
         consider(c, 0.0, false);
     }
     for set in [&p, &q] {

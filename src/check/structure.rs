@@ -15,7 +15,10 @@ pub(crate) fn structure(ctx: &Ctx, acc: &mut Acc) {
     let plan = ctx.plan;
     let s = ctx.s;
     acc.rule_inf(plan.schema_version != SCHEMA_VERSION, || {
-        format!("schema_version {} (this checker reads {SCHEMA_VERSION})", plan.schema_version)
+        format!(
+            "schema_version {} (this checker reads {SCHEMA_VERSION})",
+            plan.schema_version
+        )
     });
     if let Err(e) = s.validate("plan.scenario") {
         acc.add(INF, || format!("embedded scenario is invalid: {e}"));
@@ -26,17 +29,25 @@ pub(crate) fn structure(ctx: &Ctx, acc: &mut Acc) {
     let (nb, nu, na) = (ctx.box_count(), ctx.unit_count(), s.anchors.len());
     let mut expected_time = 0.0f64;
     for (t, step) in plan.steps.iter().enumerate() {
-        acc.rule_inf(step.index != t, || format!("step {t} has index {}", step.index));
+        acc.rule_inf(step.index != t, || {
+            format!("step {t} has index {}", step.index)
+        });
         // Time = Σ of the previous step durations.
         let dv = (step.time - expected_time).abs();
         acc.add(if step.time.is_finite() { dv } else { INF }, || {
-            format!("knot {t}: time {} vs {} (sum of previous dt)", g(step.time), g(expected_time))
+            format!(
+                "knot {t}: time {} vs {} (sum of previous dt)",
+                g(step.time),
+                g(expected_time)
+            )
         });
         match (step.dt, ctx.scenario_dt(t)) {
             (Some(d), Some(e)) => acc.add(if d.is_finite() { (d - e).abs() } else { INF }, || {
                 format!("knot {t}: dt {} vs {} in the scenario", g(d), g(e))
             }),
-            (None, Some(e)) => acc.add(INF, || format!("knot {t}: dt missing (scenario: {})", g(e))),
+            (None, Some(e)) => {
+                acc.add(INF, || format!("knot {t}: dt missing (scenario: {})", g(e)))
+            }
             (Some(d), None) => acc.add(INF, || {
                 format!("knot {t}: dt {} at the last knot (expected null)", g(d))
             }),
@@ -52,7 +63,10 @@ pub(crate) fn structure(ctx: &Ctx, acc: &mut Acc) {
                 format!("knot {t}, box {b}: position or velocity not finite")
             });
             acc.rule_inf(!s.regions.iter().any(|r| r.name == bs.region), || {
-                format!("knot {t}, box {b}: region \"{}\" is not a scenario region", bs.region)
+                format!(
+                    "knot {t}, box {b}: region \"{}\" is not a scenario region",
+                    bs.region
+                )
             });
         }
         acc.rule_inf(step.units.len() != nu, || {
@@ -60,16 +74,25 @@ pub(crate) fn structure(ctx: &Ctx, acc: &mut Acc) {
         });
         for (l, u) in step.units.iter().enumerate() {
             acc.rule_inf(u.frames.len() != FRAMES, || {
-                format!("knot {t}, unit {l}: {} frames (expected {FRAMES})", u.frames.len())
+                format!(
+                    "knot {t}, unit {l}: {} frames (expected {FRAMES})",
+                    u.frames.len()
+                )
             });
             for (j, f) in u.frames.iter().enumerate() {
                 let ok = finite(f.position) && f.rotation.iter().all(|r| finite(*r));
-                acc.rule_inf(!ok, || format!("knot {t}, unit {l}, frame {j}: number not finite"));
+                acc.rule_inf(!ok, || {
+                    format!("knot {t}, unit {l}, frame {j}: number not finite")
+                });
             }
             for (i, c) in u.connections.iter().enumerate() {
                 let bad = match c.to {
-                    Target::WallAnchor { anchor } => (anchor >= na).then(|| format!("anchor {anchor} of {na}")),
-                    Target::BoxAnchor { box_index, face, .. } => {
+                    Target::WallAnchor { anchor } => {
+                        (anchor >= na).then(|| format!("anchor {anchor} of {na}"))
+                    }
+                    Target::BoxAnchor {
+                        box_index, face, ..
+                    } => {
                         if box_index >= nb {
                             Some(format!("box {box_index} of {nb}"))
                         } else if face >= FACE_NAMES.len() {
@@ -78,10 +101,14 @@ pub(crate) fn structure(ctx: &Ctx, acc: &mut Acc) {
                             None
                         }
                     }
-                    Target::Unit { unit, .. } => (unit >= nu).then(|| format!("unit {unit} of {nu}")),
+                    Target::Unit { unit, .. } => {
+                        (unit >= nu).then(|| format!("unit {unit} of {nu}"))
+                    }
                 };
                 if let Some(what) = bad {
-                    acc.add(INF, || format!("knot {t}, unit {l}, connection {i}: no such {what}"));
+                    acc.add(INF, || {
+                        format!("knot {t}, unit {l}, connection {i}: no such {what}")
+                    });
                 }
             }
         }
@@ -98,7 +125,7 @@ pub(crate) fn structure(ctx: &Ctx, acc: &mut Acc) {
             if let Some(what) = bad {
                 acc.add(INF, || format!("knot {t}, force {k}: no such {what}"));
             }
-            let ok = finite(f.force) && f.latch_moment.map_or(true, finite);
+            let ok = finite(f.force) && f.latch_moment.is_none_or(finite);
             acc.rule_inf(!ok, || format!("knot {t}, force {k}: number not finite"));
         }
     }

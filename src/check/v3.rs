@@ -65,7 +65,11 @@ pub fn orthonormality_error(r: &[[f64; 3]; 3]) -> f64 {
         for b in 0..3 {
             let g = dot(col(r, a), col(r, b));
             let e = (g - if a == b { 1.0 } else { 0.0 }).abs();
-            worst = if e.is_nan() { f64::INFINITY } else { worst.max(e) };
+            worst = if e.is_nan() {
+                f64::INFINITY
+            } else {
+                worst.max(e)
+            };
         }
     }
     worst
@@ -81,7 +85,11 @@ pub fn max_abs_diff(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> f64 {
     for i in 0..3 {
         for j in 0..3 {
             let e = (a[i][j] - b[i][j]).abs();
-            worst = if e.is_nan() { f64::INFINITY } else { worst.max(e) };
+            worst = if e.is_nan() {
+                f64::INFINITY
+            } else {
+                worst.max(e)
+            };
         }
     }
     worst

@@ -46,7 +46,8 @@ pub fn inner_scale() -> f64 {
             for j in i + 1..planes.len() {
                 for k in j + 1..planes.len() {
                     let (a, b, c) = (planes[i], planes[j], planes[k]);
-                    let det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+                    let det = a[0] * (b[1] * c[2] - b[2] * c[1])
+                        - a[1] * (b[0] * c[2] - b[2] * c[0])
                         + a[2] * (b[0] * c[1] - b[1] * c[0]);
                     if det.abs() < 1e-9 {
                         continue;
@@ -86,7 +87,11 @@ mod tests {
         // Random directions: the inner polytope's boundary point is within the ball.
         for i in 0..200 {
             let t = i as f64 * 0.37;
-            let u = [t.sin() * (2.0 * t).cos(), t.sin() * (2.0 * t).sin(), t.cos()];
+            let u = [
+                t.sin() * (2.0 * t).cos(),
+                t.sin() * (2.0 * t).sin(),
+                t.cos(),
+            ];
             let m = directions()
                 .iter()
                 .map(|d| (d[0] * u[0] + d[1] * u[1] + d[2] * u[2]).abs())

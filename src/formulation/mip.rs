@@ -140,9 +140,17 @@ impl MipFormulation {
         };
         let v = &self.vars;
         StepModes {
-            box_modes: v.box_mode.iter().map(|m| BoxMode::ALL[argmax(&m[t])]).collect(),
+            box_modes: v
+                .box_mode
+                .iter()
+                .map(|m| BoxMode::ALL[argmax(&m[t])])
+                .collect(),
             box_regions: v.box_region.iter().map(|r| argmax(&r[t])).collect(),
-            unit_modes: v.unit_mode.iter().map(|m| UnitMode::ALL[argmax(&m[t])]).collect(),
+            unit_modes: v
+                .unit_mode
+                .iter()
+                .map(|m| UnitMode::ALL[argmax(&m[t])])
+                .collect(),
             point_regions: v
                 .point_region
                 .iter()
@@ -163,7 +171,11 @@ impl MipFormulation {
                 .filter(|c| on(c.var))
                 .map(|c| (c.unit, c.end, c.box_index, c.face, c.kind))
                 .collect(),
-            chains: v.chains[t].iter().filter(|c| on(c.1)).map(|c| c.0).collect(),
+            chains: v.chains[t]
+                .iter()
+                .filter(|c| on(c.1))
+                .map(|c| c.0)
+                .collect(),
         }
     }
 
@@ -233,7 +245,12 @@ impl Builder<'_> {
     }
 
     fn variables(&mut self) {
-        let (t_n, l_n, b_n, r_n) = (self.horizon, self.units(), self.boxes(), self.world.regions.len());
+        let (t_n, l_n, b_n, r_n) = (
+            self.horizon,
+            self.units(),
+            self.boxes(),
+            self.world.regions.len(),
+        );
         let vmax = self.speed_bound();
         for _ in 0..b_n {
             let mut modes = Vec::new();
@@ -360,18 +377,28 @@ impl Builder<'_> {
         out.extend(
             self.v.chains[t]
                 .iter()
-                .filter(|(c, _)| (c.leader == l && c.leader_end == e) || (c.follower == l && c.follower_end == e))
+                .filter(|(c, _)| {
+                    (c.leader == l && c.leader_end == e) || (c.follower == l && c.follower_end == e)
+                })
                 .map(|c| c.1),
         );
         out
     }
 
     fn box_conns(&self, t: usize, pred: impl Fn(&BoxAnchorVar) -> bool) -> Vec<Var> {
-        self.v.box_anchor[t].iter().filter(|c| pred(c)).map(|c| c.var).collect()
+        self.v.box_anchor[t]
+            .iter()
+            .filter(|c| pred(c))
+            .map(|c| c.var)
+            .collect()
     }
 
     fn chain_vars(&self, t: usize, pred: impl Fn(&Chain) -> bool) -> Vec<Var> {
-        self.v.chains[t].iter().filter(|(c, _)| pred(c)).map(|c| c.1).collect()
+        self.v.chains[t]
+            .iter()
+            .filter(|(c, _)| pred(c))
+            .map(|c| c.1)
+            .collect()
     }
 
     /// Logic rules 1–12 of the paper and the capacity rules of ends and anchors.
@@ -388,7 +415,11 @@ impl Builder<'_> {
         const QUAD: usize = 3;
         // Chain depth (MTZ-style) forbids cycles of add-arm / add-leg chains.
         let depth: Vec<Vec<Var>> = (0..l_n)
-            .map(|_| (0..t_n).map(|_| self.m.continuous(0.0, l_n as f64)).collect())
+            .map(|_| {
+                (0..t_n)
+                    .map(|_| self.m.continuous(0.0, l_n as f64))
+                    .collect()
+            })
             .collect();
         for t in 0..t_n {
             for b in 0..b_n {
@@ -418,7 +449,11 @@ impl Builder<'_> {
                 }
                 // Rule 7: arm mode ⇒ exactly one wall/ground anchor (rule 8 below
                 // makes wall latches imply arm mode).
-                let walls: Vec<Var> = self.v.wall[t].iter().filter(|c| c.0 == l).map(|c| c.3).collect();
+                let walls: Vec<Var> = self.v.wall[t]
+                    .iter()
+                    .filter(|c| c.0 == l)
+                    .map(|c| c.3)
+                    .collect();
                 self.m.eq(sum_vars(&walls) - mode[ARM]);
                 // Rule 8 (with z_L,2[l,t], the paper prints [1,t]).
                 for &w in &walls {
@@ -436,7 +471,8 @@ impl Builder<'_> {
                 // An add-leg stands on its free end (or carries a further add-leg).
                 let out_leg = self.chain_vars(t, |c| c.leader == l && c.kind == Leg);
                 let gc = self.v.ground_contact[l][t];
-                self.m.le(mode[ADD_LEG] - gc[0] - gc[1] - sum_vars(&out_leg));
+                self.m
+                    .le(mode[ADD_LEG] - gc[0] - gc[1] - sum_vars(&out_leg));
                 // A free (wheeled) unit has its base on the floor (paper: δ_Lg[j=0]).
                 self.m.le(mode[0] - gc[0]);
                 // A floor contact needs a free end.
@@ -462,10 +498,15 @@ impl Builder<'_> {
                 }
                 let n = l_n as f64;
                 // depth[follower] ≥ depth[leader] + 1 when chained.
-                self.m.ge(depth[c.follower][t] - depth[c.leader][t] - 1.0 + (n + 1.0) * (1.0 - Expr::from(var)));
+                self.m.ge(depth[c.follower][t] - depth[c.leader][t] - 1.0
+                    + (n + 1.0) * (1.0 - Expr::from(var)));
             }
             for w in 0..self.s.anchors.len() {
-                let users: Vec<Var> = self.v.wall[t].iter().filter(|c| c.2 == w).map(|c| c.3).collect();
+                let users: Vec<Var> = self.v.wall[t]
+                    .iter()
+                    .filter(|c| c.2 == w)
+                    .map(|c| c.3)
+                    .collect();
                 self.m.le(sum_vars(&users) - 1.0);
             }
             for b in 0..b_n {
@@ -475,14 +516,16 @@ impl Builder<'_> {
                     let users = self.box_conns(t, |c| c.box_index == b && c.face == face);
                     self.m.le(sum_vars(&users) - 1.0);
                     // Rule 1: quadruped ⇒ every anchor holds a leg.
-                    let legs = self.box_conns(t, |c| c.box_index == b && c.face == face && c.kind == Leg);
+                    let legs =
+                        self.box_conns(t, |c| c.box_index == b && c.face == face && c.kind == Leg);
                     self.m.ge(sum_vars(&legs) - mode[QUAD]);
                     // Rule 2: a leg on the box ⇒ quadruped.
                     for &lg in &legs {
                         self.m.le(lg - mode[QUAD]);
                     }
                     // Rule 12: stable or free ⇒ anchors empty.
-                    self.m.le(sum_vars(&users) + mode[STABLE] + mode[FREE] - 1.0);
+                    self.m
+                        .le(sum_vars(&users) + mode[STABLE] + mode[FREE] - 1.0);
                 }
                 // Rule 5: manipulated ⇒ at least one arm connection.
                 let arms = self.box_conns(t, |c| c.box_index == b && c.kind == Arm);
@@ -511,7 +554,11 @@ impl Builder<'_> {
         };
         let zspan = self.span()[2];
         for b in 0..b_n {
-            let half = [self.s.boxes[b].size[0] / 2.0, self.s.boxes[b].size[1] / 2.0, self.s.boxes[b].size[2] / 2.0];
+            let half = [
+                self.s.boxes[b].size[0] / 2.0,
+                self.s.boxes[b].size[1] / 2.0,
+                self.s.boxes[b].size[2] / 2.0,
+            ];
             for t in 0..t_n {
                 let regs = self.v.box_region[b][t].clone();
                 self.m.eq(sum_vars(&regs) - 1.0);
@@ -520,7 +567,12 @@ impl Builder<'_> {
                 for (r, &delta) in regs.iter().enumerate() {
                     for f in self.world.regions[r].shrunk_facets(half) {
                         let mm = facet_m(f.normal, f.offset);
-                        implies_le(&mut self.m, dot_var(f.normal, p) - f.offset, delta.into(), mm);
+                        implies_le(
+                            &mut self.m,
+                            dot_var(f.normal, p) - f.offset,
+                            delta.into(),
+                            mm,
+                        );
                     }
                     match self.world.floors[r] {
                         Some(z) => {
@@ -543,7 +595,12 @@ impl Builder<'_> {
                     for (r, &delta) in regs.iter().enumerate() {
                         for f in self.world.regions[r].facets.clone() {
                             let mm = facet_m(f.normal, f.offset);
-                            implies_le(&mut self.m, dot_var(f.normal, p) - f.offset, delta.into(), mm);
+                            implies_le(
+                                &mut self.m,
+                                dot_var(f.normal, p) - f.offset,
+                                delta.into(),
+                                mm,
+                            );
                         }
                     }
                 }
@@ -637,7 +694,12 @@ impl Builder<'_> {
                 let len = lengths[e.link()];
                 for k in 0..3 {
                     implies_zero(&mut self.m, p_end[k] - a.position[k], var.into(), mm);
-                    implies_zero(&mut self.m, p_in[k] - (a.position[k] + len * a.normal[k]), var.into(), mm);
+                    implies_zero(
+                        &mut self.m,
+                        p_in[k] - (a.position[k] + len * a.normal[k]),
+                        var.into(),
+                        mm,
+                    );
                 }
             }
             let boxc = self.v.box_anchor[t].clone();
@@ -650,7 +712,12 @@ impl Builder<'_> {
                 let len = lengths[c.end.link()];
                 for k in 0..3 {
                     implies_zero(&mut self.m, p_end[k] - pb[k] - o[k], c.var.into(), mm);
-                    implies_zero(&mut self.m, p_in[k] - pb[k] - (o[k] + len * n[k]), c.var.into(), mm);
+                    implies_zero(
+                        &mut self.m,
+                        p_in[k] - pb[k] - (o[k] + len * n[k]),
+                        c.var.into(),
+                        mm,
+                    );
                 }
             }
             let chains = self.v.chains[t].clone();
@@ -691,7 +758,9 @@ impl Builder<'_> {
                 for face in 0..BOX_FACES {
                     let o = face_offset(size, face);
                     let tau = self.v.latch_moment[b][face][t];
-                    let arms_here = self.box_conns(t, |c| c.box_index == b && c.face == face && c.kind == ContactKind::Arm);
+                    let arms_here = self.box_conns(t, |c| {
+                        c.box_index == b && c.face == face && c.kind == ContactKind::Arm
+                    });
                     for d in directions() {
                         let e = dot_var(*d, tau);
                         let lim = tmax * inner;
@@ -703,9 +772,20 @@ impl Builder<'_> {
                     }
                     for l in 0..l_n {
                         let f = self.v.force[b][face][l][t];
-                        let conns = self.box_conns(t, |c| c.box_index == b && c.face == face && c.unit == l);
-                        let arm = self.box_conns(t, |c| c.box_index == b && c.face == face && c.unit == l && c.kind == ContactKind::Arm);
-                        let leg = self.box_conns(t, |c| c.box_index == b && c.face == face && c.unit == l && c.kind == ContactKind::Leg);
+                        let conns = self
+                            .box_conns(t, |c| c.box_index == b && c.face == face && c.unit == l);
+                        let arm = self.box_conns(t, |c| {
+                            c.box_index == b
+                                && c.face == face
+                                && c.unit == l
+                                && c.kind == ContactKind::Arm
+                        });
+                        let leg = self.box_conns(t, |c| {
+                            c.box_index == b
+                                && c.face == face
+                                && c.unit == l
+                                && c.kind == ContactKind::Leg
+                        });
                         // Shutdown and polyhedral inner ‖f‖ ≤ f_max.
                         for d in directions() {
                             let e = dot_var(*d, f);
@@ -714,9 +794,11 @@ impl Builder<'_> {
                         }
                         // A leg pushes only while its foot stands on a floor.
                         let gc = self.v.ground_contact[l][t];
-                        let out_leg = self.chain_vars(t, |c| c.leader == l && c.kind == ContactKind::Leg);
+                        let out_leg =
+                            self.chain_vars(t, |c| c.leader == l && c.kind == ContactKind::Leg);
                         for k in 0..3 {
-                            let support = Expr::from(gc[0]) + gc[1] + sum_vars(&out_leg) + sum_vars(&arm);
+                            let support =
+                                Expr::from(gc[0]) + gc[1] + sum_vars(&out_leg) + sum_vars(&arm);
                             self.m.le(Expr::from(f[k]) - fmax * support.clone());
                             self.m.le(-Expr::from(f[k]) - fmax * support);
                         }
@@ -727,7 +809,12 @@ impl Builder<'_> {
                         implies_le(&mut self.m, -Expr::from(f[2]), is_leg.clone(), mm);
                         for k in 0..2 {
                             implies_le(&mut self.m, f[k] - c * f[2], is_leg.clone(), mm);
-                            implies_le(&mut self.m, -Expr::from(f[k]) - c * f[2], is_leg.clone(), mm);
+                            implies_le(
+                                &mut self.m,
+                                -Expr::from(f[k]) - c * f[2],
+                                is_leg.clone(),
+                                mm,
+                            );
                         }
                         for k in 0..3 {
                             total[k] += Expr::from(f[k]);
@@ -739,7 +826,9 @@ impl Builder<'_> {
                     }
                 }
                 // Moment balance of a manipulated box: Σ o×f + Σ τ = 0.
-                let mmom = 2.0 * (BOX_FACES as f64) * (fmax * size.iter().cloned().fold(0.0, f64::max) + tmax);
+                let mmom = 2.0
+                    * (BOX_FACES as f64)
+                    * (fmax * size.iter().cloned().fold(0.0, f64::max) + tmax);
                 for k in 0..3 {
                     implies_zero(&mut self.m, moment[k].clone(), mode[2].into(), mmom);
                 }
@@ -765,7 +854,12 @@ impl Builder<'_> {
                         self.m.eq(p1[k] - p0[k] - (0.5 * dt) * (vel[k] + arr[k]));
                         // v[t+1] = v⁻[t+1] unless the box lands (stable at t+1).
                         let stable_next = self.v.box_mode[b][t + 1][0];
-                        implies_zero(&mut self.m, v1[k] - arr[k], 1.0 - Expr::from(stable_next), 2.0 * vmax);
+                        implies_zero(
+                            &mut self.m,
+                            v1[k] - arr[k],
+                            1.0 - Expr::from(stable_next),
+                            2.0 * vmax,
+                        );
                     }
                 }
             }

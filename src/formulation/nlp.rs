@@ -15,7 +15,9 @@
 use std::collections::BTreeMap;
 
 use super::{BoxMode, ContactKind, Family, StepModes, UnitMode};
-use crate::model::{corner_offsets, face_offset, End, World, BOX_FACES, FACE_NORMALS, FRAMES, LINKS};
+use crate::model::{
+    corner_offsets, face_offset, End, World, BOX_FACES, FACE_NORMALS, FRAMES, LINKS,
+};
 use crate::scenario::{JointAxis, Scenario};
 use crate::solve::expr::{const3, cross3, dot3, vec3, Vec3};
 use crate::solve::{Expr, NlpModel, Var};
@@ -84,11 +86,22 @@ fn normalize_or(v: [f64; 3], fallback: [f64; 3]) -> [f64; 3] {
 
 /// A unit vector orthogonal to `x`, close to `hint`.
 fn orthogonal_to(x: [f64; 3], hint: [f64; 3]) -> [f64; 3] {
-    let h = sub(hint, [x[0] * dot(x, hint), x[1] * dot(x, hint), x[2] * dot(x, hint)]);
+    let h = sub(
+        hint,
+        [
+            x[0] * dot(x, hint),
+            x[1] * dot(x, hint),
+            x[2] * dot(x, hint),
+        ],
+    );
     if norm(h) > 1e-6 {
         return normalize_or(h, [0.0, 0.0, 1.0]);
     }
-    let alt = if x[2].abs() < 0.9 { [0.0, 0.0, 1.0] } else { [1.0, 0.0, 0.0] };
+    let alt = if x[2].abs() < 0.9 {
+        [0.0, 0.0, 1.0]
+    } else {
+        [1.0, 0.0, 0.0]
+    };
     normalize_or(cross(x, cross(alt, x)), [0.0, 1.0, 0.0])
 }
 
@@ -113,7 +126,11 @@ impl KnotState {
                 }
             }
             let mut z = [[0.0; 3]; LINKS];
-            let hint = if norm(plane) > 1e-6 { plane } else { [0.0, 0.0, 1.0] };
+            let hint = if norm(plane) > 1e-6 {
+                plane
+            } else {
+                [0.0, 0.0, 1.0]
+            };
             for k in 0..LINKS {
                 z[k] = orthogonal_to(x[k], hint);
             }
@@ -160,16 +177,80 @@ impl KnotVars {
                 .iter()
                 .map(|v| v.as_ref().map(v3).unwrap_or([0.0; 3]))
                 .collect(),
-            points: self.points.iter().map(|p| std::array::from_fn(|j| v3(&p[j]))).collect(),
-            axes: self.axes.iter().map(|p| std::array::from_fn(|j| v3(&p[j]))).collect(),
-            bends: self.bends.iter().map(|p| std::array::from_fn(|j| v3(&p[j]))).collect(),
+            points: self
+                .points
+                .iter()
+                .map(|p| std::array::from_fn(|j| v3(&p[j])))
+                .collect(),
+            axes: self
+                .axes
+                .iter()
+                .map(|p| std::array::from_fn(|j| v3(&p[j])))
+                .collect(),
+            bends: self
+                .bends
+                .iter()
+                .map(|p| std::array::from_fn(|j| v3(&p[j])))
+                .collect(),
             forces: self.forces.iter().map(|(k, v)| (*k, v3(v))).collect(),
-            latch_moments: self.latch_moments.iter().map(|(k, v)| (*k, v3(v))).collect(),
+            latch_moments: self
+                .latch_moments
+                .iter()
+                .map(|(k, v)| (*k, v3(v)))
+                .collect(),
             planes: self
                 .planes
                 .iter()
                 .map(|(k, (a, b))| (*k, (v3(a), x[b.index()])))
                 .collect(),
+        }
+    }
+}
+
+impl KnotVars {
+    /// Writes a knot's values into a solution vector (the inverse of [`KnotVars::read`]);
+    /// `arrival` gives the box arrival velocities where the knot has them.
+    pub fn write(&self, st: &KnotState, arrival: &[[f64; 3]], x: &mut [f64]) {
+        fn put(x: &mut [f64], v: &Var3, val: [f64; 3]) {
+            for k in 0..3 {
+                x[v[k].index()] = val[k];
+            }
+        }
+        for (b, v) in self.box_position.iter().enumerate() {
+            put(x, v, st.box_position[b]);
+        }
+        for (b, v) in self.box_velocity.iter().enumerate() {
+            if let Some(v) = v {
+                put(x, v, st.box_velocity[b]);
+            }
+        }
+        for (b, v) in self.box_arrival.iter().enumerate() {
+            if let Some(v) = v {
+                put(x, v, arrival[b]);
+            }
+        }
+        for (l, pts) in self.points.iter().enumerate() {
+            for (j, v) in pts.iter().enumerate() {
+                put(x, v, st.points[l][j]);
+            }
+            for (k, v) in self.axes[l].iter().enumerate() {
+                put(x, v, st.axes[l][k]);
+            }
+            for (k, v) in self.bends[l].iter().enumerate() {
+                put(x, v, st.bends[l][k]);
+            }
+        }
+        for (key, v) in &self.forces {
+            put(x, v, st.forces.get(key).copied().unwrap_or([0.0; 3]));
+        }
+        for (key, v) in &self.latch_moments {
+            put(x, v, st.latch_moments.get(key).copied().unwrap_or([0.0; 3]));
+        }
+        for (key, (a, b)) in &self.planes {
+            if let Some((av, bv)) = st.planes.get(key) {
+                put(x, a, *av);
+                x[b.index()] = *bv;
+            }
         }
     }
 }
@@ -275,7 +356,8 @@ impl<'a> NlpBuilder<'a> {
                     z[0] = self.var3(-1.0, 1.0, guess.bends[l][0]);
                     owned.push((l, x[0]));
                     owned.push((l, z[0]));
-                } else if robot.joint_axes[k - 1] == JointAxis::Twist && (k == 1 || k == LINKS - 1) {
+                } else if robot.joint_axes[k - 1] == JointAxis::Twist && (k == 1 || k == LINKS - 1)
+                {
                     // A twist next to a latch is indistinguishable from the
                     // latch's free rotation about its axis: the end link shares
                     // the whole frame of its neighbour (gauge fixed; joint 1 /
@@ -299,7 +381,10 @@ impl<'a> NlpBuilder<'a> {
                 // p[k+1] = p[k] + ℓ_k x_k
                 let len = robot.link_lengths[k];
                 for c in 0..3 {
-                    self.model.eq(pts[k + 1][c] - pts[k][c] - len * x[k][c], fam(Family::Kinematics));
+                    self.model.eq(
+                        pts[k + 1][c] - pts[k][c] - len * x[k][c],
+                        fam(Family::Kinematics),
+                    );
                 }
             }
             kv.points.push(pts);
@@ -315,27 +400,45 @@ impl<'a> NlpBuilder<'a> {
             // outward(e) = sign(e)·x_end = −n  ⇒  x_end = −sign(e)·n.
             let sg = end_sign(e);
             let xe = kv.axes[l][e.link()];
-            self.fix3(xe, [-sg * a.normal[0], -sg * a.normal[1], -sg * a.normal[2]]);
+            self.fix3(
+                xe,
+                [-sg * a.normal[0], -sg * a.normal[1], -sg * a.normal[2]],
+            );
         }
         for &(l, e, b, face, kind) in &modes.box_anchor {
             let o = face_offset(s.boxes[b].size, face);
             let n = FACE_NORMALS[face];
             let pe = vec3(kv.points[l][e.frame()]);
             let pb = vec3(kv.box_position[b]);
-            let target = [pb[0].clone() + o[0], pb[1].clone() + o[1], pb[2].clone() + o[2]];
+            let target = [
+                pb[0].clone() + o[0],
+                pb[1].clone() + o[1],
+                pb[2].clone() + o[2],
+            ];
             self.eq3(pe, target, Family::Latching);
             let sg = end_sign(e);
             let xe = kv.axes[l][e.link()];
             self.fix3(xe, [-sg * n[0], -sg * n[1], -sg * n[2]]);
-            let f = self.var3(-fmax, fmax, *guess.forces.get(&(b, face, l)).unwrap_or(&[0.0; 3]));
+            let f = self.var3(
+                -fmax,
+                fmax,
+                *guess.forces.get(&(b, face, l)).unwrap_or(&[0.0; 3]),
+            );
             kv.forces.insert((b, face, l), f);
             if kind == ContactKind::Arm {
-                let tau = self.var3(-tmax, tmax, *guess.latch_moments.get(&(b, face)).unwrap_or(&[0.0; 3]));
+                let tau = self.var3(
+                    -tmax,
+                    tmax,
+                    *guess.latch_moments.get(&(b, face)).unwrap_or(&[0.0; 3]),
+                );
                 kv.latch_moments.insert((b, face), tau);
             }
         }
         for c in &modes.chains {
-            let (pa, pb) = (kv.points[c.leader][c.leader_end.frame()], kv.points[c.follower][c.follower_end.frame()]);
+            let (pa, pb) = (
+                kv.points[c.leader][c.leader_end.frame()],
+                kv.points[c.follower][c.follower_end.frame()],
+            );
             self.eq3(vec3(pb), vec3(pa), Family::Latching);
             // s_L·x_L = −s_F·x_F  ⇒  x_F = −s_L·s_F·x_L; the follower's vector is tied.
             let xl = kv.axes[c.leader][c.leader_end.link()];
@@ -354,7 +457,8 @@ impl<'a> NlpBuilder<'a> {
             self.model.eq(e, fam(Family::Kinematics));
         }
         for (xv, zv) in &orth {
-            self.model.eq(dot3(&vec3(*xv), &vec3(*zv)), fam(Family::Kinematics));
+            self.model
+                .eq(dot3(&vec3(*xv), &vec3(*zv)), fam(Family::Kinematics));
         }
         self.regions_and_contacts(t, modes, &kv);
         self.collision(modes, &mut kv, guess);
@@ -368,17 +472,27 @@ impl<'a> NlpBuilder<'a> {
     /// added for this point and, with `on_floor`, the floor facet (implied by
     /// the floor equality; both active at once would make the constraint
     /// gradients dependent).
-    fn facet_rows(&mut self, p: &Vec3, facets: &[crate::model::Facet], on_floor: bool, seen: &mut Vec<crate::model::Facet>, family: Family) {
+    fn facet_rows(
+        &mut self,
+        p: &Vec3,
+        facets: &[crate::model::Facet],
+        on_floor: bool,
+        seen: &mut Vec<crate::model::Facet>,
+        family: Family,
+    ) {
         for f in facets {
             if on_floor && f.normal[2] < -1.0 + 1e-9 {
                 continue;
             }
-            let dup = seen.iter().any(|g| dot(g.normal, f.normal) > 1.0 - 1e-12 && (g.offset - f.offset).abs() < 1e-12);
+            let dup = seen.iter().any(|g| {
+                dot(g.normal, f.normal) > 1.0 - 1e-12 && (g.offset - f.offset).abs() < 1e-12
+            });
             if dup {
                 continue;
             }
             seen.push(*f);
-            self.model.le(dot3(&const3(f.normal), p) - f.offset, fam(family));
+            self.model
+                .le(dot3(&const3(f.normal), p) - f.offset, fam(family));
         }
     }
 
@@ -396,10 +510,14 @@ impl<'a> NlpBuilder<'a> {
             let facets = self.world.regions[r].shrunk_facets(half);
             self.facet_rows(&p, &facets, stable, &mut seen, Family::Regions);
             let rested_before = self.coupled
-                && self.prev_box_modes.as_ref().is_some_and(|m| m[b] == BoxMode::Stable);
+                && self
+                    .prev_box_modes
+                    .as_ref()
+                    .is_some_and(|m| m[b] == BoxMode::Stable);
             if stable && !rested_before {
                 let z = self.world.floors[r].expect("checked");
-                self.model.eq(p[2].clone() - (z + half[2]), fam(Family::Regions));
+                self.model
+                    .eq(p[2].clone() - (z + half[2]), fam(Family::Regions));
             }
             if t + 1 == s.horizon && spec.goal.required {
                 let facets = self.world.goals[b].shrunk_facets(half);
@@ -415,7 +533,10 @@ impl<'a> NlpBuilder<'a> {
                 let p = vec3(kv.points[l][j]);
                 let r = modes.point_regions[l][j];
                 let floor = self.world.floors[r];
-                let contact = End::BOTH.iter().any(|e| e.frame() == j && on_floor[e.index()]) && floor.is_some();
+                let contact = End::BOTH
+                    .iter()
+                    .any(|e| e.frame() == j && on_floor[e.index()])
+                    && floor.is_some();
                 let mut seen = Vec::new();
                 let facets = self.world.regions[r].facets.clone();
                 self.facet_rows(&p, &facets, contact, &mut seen, Family::Regions);
@@ -424,7 +545,8 @@ impl<'a> NlpBuilder<'a> {
                     self.facet_rows(&p, &facets, contact, &mut seen, Family::Regions);
                 }
                 if contact {
-                    self.model.eq(p[2].clone() - floor.expect("checked"), fam(Family::Regions));
+                    self.model
+                        .eq(p[2].clone() - floor.expect("checked"), fam(Family::Regions));
                 }
             }
         }
@@ -446,7 +568,9 @@ impl<'a> NlpBuilder<'a> {
         }
         for (first, second) in pairs {
             if let (Body::Box(b), Body::Unit(l)) = (first, second) {
-                if let Some(&(_, e, _, face, _)) = modes.box_anchor.iter().find(|c| c.0 == l && c.2 == b) {
+                if let Some(&(_, e, _, face, _)) =
+                    modes.box_anchor.iter().find(|c| c.0 == l && c.2 == b)
+                {
                     // Latched to face s: the face plane separates them; the
                     // unit stays on its outer side (linear), the latched end
                     // lies on it by the latching equations.
@@ -459,7 +583,10 @@ impl<'a> NlpBuilder<'a> {
                             continue;
                         }
                         let pj = vec3(kv.points[l][j]);
-                        self.model.ge(dot3(&const3(n), &pj) - plane.clone(), fam(Family::Collision));
+                        self.model.ge(
+                            dot3(&const3(n), &pj) - plane.clone(),
+                            fam(Family::Collision),
+                        );
                     }
                     continue;
                 }
@@ -476,16 +603,26 @@ impl<'a> NlpBuilder<'a> {
                         .collect(),
                 }
             };
-            let (a0, b0) = guess.planes.get(&(first, second)).copied().unwrap_or_else(|| {
-                let c = |v: Vec<[f64; 3]>| {
-                    let n = v.len() as f64;
-                    v.iter().fold([0.0; 3], |acc, p| [acc[0] + p[0] / n, acc[1] + p[1] / n, acc[2] + p[2] / n])
-                };
-                let (c1, c2) = (c(pts_of(first, guess)), c(pts_of(second, guess)));
-                let a = normalize_or(sub(c2, c1), [1.0, 0.0, 0.0]);
-                let mid = [(c1[0] + c2[0]) / 2.0, (c1[1] + c2[1]) / 2.0, (c1[2] + c2[2]) / 2.0];
-                (a, dot(a, mid))
-            });
+            let (a0, b0) = guess
+                .planes
+                .get(&(first, second))
+                .copied()
+                .unwrap_or_else(|| {
+                    let c = |v: Vec<[f64; 3]>| {
+                        let n = v.len() as f64;
+                        v.iter().fold([0.0; 3], |acc, p| {
+                            [acc[0] + p[0] / n, acc[1] + p[1] / n, acc[2] + p[2] / n]
+                        })
+                    };
+                    let (c1, c2) = (c(pts_of(first, guess)), c(pts_of(second, guess)));
+                    let a = normalize_or(sub(c2, c1), [1.0, 0.0, 0.0]);
+                    let mid = [
+                        (c1[0] + c2[0]) / 2.0,
+                        (c1[1] + c2[1]) / 2.0,
+                        (c1[2] + c2[2]) / 2.0,
+                    ];
+                    (a, dot(a, mid))
+                });
             let a = self.var3(-10.0, 10.0, a0);
             let span = self.world.extent() * 20.0 + 10.0;
             let bv = self.model.var(-span, span, b0);
@@ -497,7 +634,11 @@ impl<'a> NlpBuilder<'a> {
                         .iter()
                         .map(|c| {
                             let p = vec3(kv.box_position[b]);
-                            [p[0].clone() + c[0], p[1].clone() + c[1], p[2].clone() + c[2]]
+                            [
+                                p[0].clone() + c[0],
+                                p[1].clone() + c[1],
+                                p[2].clone() + c[2],
+                            ]
                         })
                         .collect(),
                 }
@@ -525,16 +666,20 @@ impl<'a> NlpBuilder<'a> {
             let mut moment: Vec3 = [Expr::zero(), Expr::zero(), Expr::zero()];
             let mut any = false;
             for face in 0..BOX_FACES {
-                let Some((l, e, kind)) = modes.holder(b, face) else { continue };
+                let Some((l, e, kind)) = modes.holder(b, face) else {
+                    continue;
+                };
                 let f = kv.forces[&(b, face, l)];
                 let fv = vec3(f);
                 any = true;
-                self.model.le(dot3(&fv, &fv) - fmax * fmax, fam(Family::Forces));
+                self.model
+                    .le(dot3(&fv, &fv) - fmax * fmax, fam(Family::Forces));
                 match kind {
                     ContactKind::Arm => {
                         let tau = kv.latch_moments[&(b, face)];
                         let tv = vec3(tau);
-                        self.model.le(dot3(&tv, &tv) - tmax * tmax, fam(Family::Forces));
+                        self.model
+                            .le(dot3(&tv, &tv) - tmax * tmax, fam(Family::Forces));
                         let o = const3(face_offset(s.boxes[b].size, face));
                         let m = cross3(&o, &fv);
                         for k in 0..3 {
@@ -555,7 +700,11 @@ impl<'a> NlpBuilder<'a> {
                         self.model.le(cone, fam(Family::Forces));
                         let pf = vec3(kv.points[fu][fe.frame()]);
                         let pb = vec3(kv.box_position[b]);
-                        let r = [pf[0].clone() - pb[0].clone(), pf[1].clone() - pb[1].clone(), pf[2].clone() - pb[2].clone()];
+                        let r = [
+                            pf[0].clone() - pb[0].clone(),
+                            pf[1].clone() - pb[1].clone(),
+                            pf[2].clone() - pb[2].clone(),
+                        ];
                         let m = cross3(&r, &fv);
                         for k in 0..3 {
                             moment[k] += m[k].clone();
@@ -606,7 +755,12 @@ impl<'a> NlpBuilder<'a> {
                 let v0 = k0.box_velocity[b].expect("set");
                 let a1 = k1.box_arrival[b].expect("set");
                 let (p0, p1) = (k0.box_position[b], k1.box_position[b]);
-                let forces: Vec<Var3> = k0.forces.iter().filter(|((bb, _, _), _)| *bb == b).map(|(_, v)| *v).collect();
+                let forces: Vec<Var3> = k0
+                    .forces
+                    .iter()
+                    .filter(|((bb, _, _), _)| *bb == b)
+                    .map(|(_, v)| *v)
+                    .collect();
                 let stable = modes[t].box_modes[b] == BoxMode::Stable;
                 for k in 0..3 {
                     let mut e = Expr::from(a1[k]) - v0[k];
@@ -617,7 +771,10 @@ impl<'a> NlpBuilder<'a> {
                         e += Expr::constant(g * dt[t]);
                     }
                     self.model.eq(e, fam(Family::Dynamics));
-                    self.model.eq(p1[k] - p0[k] - (0.5 * dt[t]) * (v0[k] + a1[k]), fam(Family::Dynamics));
+                    self.model.eq(
+                        p1[k] - p0[k] - (0.5 * dt[t]) * (v0[k] + a1[k]),
+                        fam(Family::Dynamics),
+                    );
                 }
             }
             for l in 0..s.units.count {
@@ -627,7 +784,9 @@ impl<'a> NlpBuilder<'a> {
                     let d: Vec3 = std::array::from_fn(|k| b[k] - a[k]);
                     self.model.le(dot3(&d, &d) - vp * vp, fam(Family::Speed));
                 }
-                if modes[t].unit_modes[l] == UnitMode::Free && modes[t + 1].unit_modes[l] == UnitMode::Free {
+                if modes[t].unit_modes[l] == UnitMode::Free
+                    && modes[t + 1].unit_modes[l] == UnitMode::Free
+                {
                     let vg = s.limits.ground_speed * dt[t];
                     let (a, b) = (self.knots[t].points[l][0], self.knots[t + 1].points[l][0]);
                     let d: Vec3 = std::array::from_fn(|k| b[k] - a[k]);
@@ -637,9 +796,45 @@ impl<'a> NlpBuilder<'a> {
         }
     }
 
+    /// Holds knot `k`'s box positions, contact forces and latch moments at
+    /// the values of `st` (the fixed-mode LP's exact dynamics).
+    pub fn hold_box_and_forces(&mut self, k: usize, st: &KnotState) {
+        let kv = self.knots[k].clone();
+        for (b, v) in kv.box_position.iter().enumerate() {
+            self.fix3(*v, st.box_position[b]);
+        }
+        for (key, v) in &kv.forces {
+            self.fix3(*v, st.forces.get(key).copied().unwrap_or([0.0; 3]));
+        }
+        for (key, v) in &kv.latch_moments {
+            self.fix3(*v, st.latch_moments.get(key).copied().unwrap_or([0.0; 3]));
+        }
+    }
+
+    /// Speed limits of knot `k`'s points relative to fixed points of the
+    /// previous knot: ‖p − p_prev‖ ≤ point_speed·Δt, and for a unit free at
+    /// both knots ‖p_base − p_base,prev‖ ≤ ground_speed·Δt.
+    pub fn speed_from(&mut self, k: usize, prev: &KnotState, dt: f64, free_both: &[bool]) {
+        let s = self.s;
+        let kv = self.knots[k].clone();
+        for (l, pts) in kv.points.iter().enumerate() {
+            for (j, p) in pts.iter().enumerate() {
+                let d: Vec3 = std::array::from_fn(|c| p[c] - prev.points[l][j][c]);
+                let vp = s.limits.point_speed * dt;
+                self.model.le(dot3(&d, &d) - vp * vp, fam(Family::Speed));
+                if j == 0 && free_both[l] {
+                    let vg = s.limits.ground_speed * dt;
+                    self.model.le(dot3(&d, &d) - vg * vg, fam(Family::Speed));
+                }
+            }
+        }
+    }
+
     /// Adds Σ w·(x − target)² to the objective.
     pub fn track(&mut self, v: Var, target: f64, weight: f64) {
-        self.model.minimize(Expr::product(v, v, weight) - (2.0 * weight * target) * v + weight * target * target);
+        self.model.minimize(
+            Expr::product(v, v, weight) - (2.0 * weight * target) * v + weight * target * target,
+        );
     }
 
     /// Adds the proximal term ε·‖x − x₀‖² over every variable (regularises

@@ -79,8 +79,12 @@ impl End {
 
 /// Outward unit normals of a box's four side faces, in anchor order
 /// (+x, −x, +y, −y). Anchor s sits at the centre of face s.
-pub const FACE_NORMALS: [[f64; 3]; BOX_FACES] =
-    [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]];
+pub const FACE_NORMALS: [[f64; 3]; BOX_FACES] = [
+    [1.0, 0.0, 0.0],
+    [-1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [0.0, -1.0, 0.0],
+];
 
 /// Names of the four side faces, in anchor order.
 pub const FACE_NAMES: [&str; BOX_FACES] = ["+x", "-x", "+y", "-y"];
@@ -88,7 +92,11 @@ pub const FACE_NAMES: [&str; BOX_FACES] = ["+x", "-x", "+y", "-y"];
 /// o[s]: offset from a box centre to the centre of side face s.
 pub fn face_offset(size: [f64; 3], face: usize) -> [f64; 3] {
     let n = FACE_NORMALS[face];
-    [n[0] * size[0] / 2.0, n[1] * size[1] / 2.0, n[2] * size[2] / 2.0]
+    [
+        n[0] * size[0] / 2.0,
+        n[1] * size[1] / 2.0,
+        n[2] * size[2] / 2.0,
+    ]
 }
 
 /// Offsets from a box centre to its 8 corners.

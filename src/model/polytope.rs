@@ -58,7 +58,10 @@ impl std::fmt::Display for PolytopeError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             PolytopeError::TooFewVertices(n) => {
-                write!(f, "{n} vertices given; a region needs at least 4 not on one plane")
+                write!(
+                    f,
+                    "{n} vertices given; a region needs at least 4 not on one plane"
+                )
             }
             PolytopeError::NotFinite => write!(f, "a coordinate is NaN or infinite"),
             PolytopeError::Degenerate => {
@@ -71,7 +74,10 @@ impl std::fmt::Display for PolytopeError {
                 write!(f, "give either `vertices` or both `min` and `max`")
             }
             PolytopeError::InteriorVertex(i) => {
-                write!(f, "vertex {i} lies inside the hull of the others (not convex position)")
+                write!(
+                    f,
+                    "vertex {i} lies inside the hull of the others (not convex position)"
+                )
             }
         }
     }
@@ -149,9 +155,9 @@ impl Polytope {
                         a = [-a[0], -a[1], -a[2]];
                         b = -b;
                     }
-                    let dup = facets.iter().any(|f| {
-                        dot(f.normal, a) > 1.0 - 1e-9 && (f.offset - b).abs() <= tol
-                    });
+                    let dup = facets
+                        .iter()
+                        .any(|f| dot(f.normal, a) > 1.0 - 1e-9 && (f.offset - b).abs() <= tol);
                     if !dup {
                         facets.push(Facet {
                             normal: a,
@@ -247,7 +253,9 @@ mod tests {
         assert!(p.contains([0.5, 1.0, 1.0], 0.0));
         assert!(!p.contains([1.5, 1.0, 1.0], 1e-9));
         let s = p.shrunk_facets([0.25, 0.25, 0.25]);
-        assert!(s.iter().any(|f| f.normal[0] > 0.99 && (f.offset - 0.75).abs() < 1e-12));
+        assert!(s
+            .iter()
+            .any(|f| f.normal[0] > 0.99 && (f.offset - 0.75).abs() < 1e-12));
     }
 
     #[test]

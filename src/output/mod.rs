@@ -9,14 +9,20 @@ use crate::{Error, Result};
 /// Writes `bytes` to `path` atomically: a temporary file in the same
 /// directory, then a rename, so a killed run never leaves a truncated file.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let io = |source| Error::Io { path: path.to_path_buf(), source };
+    let io = |source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    };
     if let Some(dir) = path.parent() {
         if !dir.as_os_str().is_empty() {
             std::fs::create_dir_all(dir).map_err(io)?;
         }
     }
     let tmp = path.with_extension(format!("tmp.{}", std::process::id()));
-    std::fs::write(&tmp, bytes).map_err(|source| Error::Io { path: tmp.clone(), source })?;
+    std::fs::write(&tmp, bytes).map_err(|source| Error::Io {
+        path: tmp.clone(),
+        source,
+    })?;
     std::fs::rename(&tmp, path).map_err(io)
 }
 
@@ -28,6 +34,9 @@ pub fn write_plan(path: &Path, plan: &plan::Plan) -> Result<()> {
 
 /// Reads a plan file.
 pub fn read_plan(path: &Path) -> Result<plan::Plan> {
-    let text = std::fs::read_to_string(path).map_err(|source| Error::Io { path: path.to_path_buf(), source })?;
+    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
     serde_json::from_str(&text).map_err(|e| Error::Plan(format!("{}: {e}", path.display())))
 }

@@ -16,13 +16,23 @@ fn finite3(origin: &str, field: &str, v: [f64; 3]) -> Result<()> {
     if v.iter().all(|x| x.is_finite()) {
         Ok(())
     } else {
-        Err(Error::invalid(origin, field, format!("{v:?}"), "three finite numbers"))
+        Err(Error::invalid(
+            origin,
+            field,
+            format!("{v:?}"),
+            "three finite numbers",
+        ))
     }
 }
 
 fn shape(origin: &str, field: &str, s: &super::Shape) -> Result<Polytope> {
     Polytope::from_shape(s).map_err(|e| {
-        Error::invalid(origin, field, format!("{s:?}"), format!("a convex polytope: {e}"))
+        Error::invalid(
+            origin,
+            field,
+            format!("{s:?}"),
+            format!("a convex polytope: {e}"),
+        )
     })
 }
 
@@ -30,7 +40,12 @@ fn unique<'a>(origin: &str, field: &str, names: impl Iterator<Item = &'a str>) -
     let mut seen = std::collections::BTreeSet::new();
     for (i, n) in names.enumerate() {
         if n.is_empty() {
-            return Err(Error::invalid(origin, format!("{field}[{i}].name"), "\"\"", "a non-empty name"));
+            return Err(Error::invalid(
+                origin,
+                format!("{field}[{i}].name"),
+                "\"\"",
+                "a non-empty name",
+            ));
         }
         if !seen.insert(n) {
             return Err(Error::invalid(
@@ -47,7 +62,12 @@ fn unique<'a>(origin: &str, field: &str, names: impl Iterator<Item = &'a str>) -
 /// Checks every field of `s`; the first problem found is returned.
 pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
     if s.horizon < 2 {
-        return Err(Error::invalid(origin, "horizon", s.horizon, "an integer ≥ 2 (knot 0 is the start)"));
+        return Err(Error::invalid(
+            origin,
+            "horizon",
+            s.horizon,
+            "an integer ≥ 2 (knot 0 is the start)",
+        ));
     }
     match &s.dt {
         super::StepDurations::Uniform(d) => positive(origin, "dt", *d)?,
@@ -57,7 +77,10 @@ pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
                     origin,
                     "dt",
                     format!("a list of {}", v.len()),
-                    format!("one number, or a list of horizon − 1 = {} step durations", s.horizon - 1),
+                    format!(
+                        "one number, or a list of horizon − 1 = {} step durations",
+                        s.horizon - 1
+                    ),
                 ));
             }
             for (i, d) in v.iter().enumerate() {
@@ -72,10 +95,20 @@ pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
     positive(origin, "limits.point_speed", l.point_speed)?;
     positive(origin, "limits.gravity", l.gravity)?;
     if !(l.latch_moment_max.is_finite() && l.latch_moment_max >= 0.0) {
-        return Err(Error::invalid(origin, "limits.latch_moment_max", l.latch_moment_max, "a finite number ≥ 0"));
+        return Err(Error::invalid(
+            origin,
+            "limits.latch_moment_max",
+            l.latch_moment_max,
+            "a finite number ≥ 0",
+        ));
     }
     if l.continuity == 0 {
-        return Err(Error::invalid(origin, "limits.continuity", 0, "an integer ≥ 1 (knots a connection is kept)"));
+        return Err(Error::invalid(
+            origin,
+            "limits.continuity",
+            0,
+            "an integer ≥ 1 (knots a connection is kept)",
+        ));
     }
     let r = &s.robot;
     if r.link_lengths.len() != LINKS {
@@ -102,7 +135,12 @@ pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
     positive(origin, "robot.joint_torque", r.joint_torque)?;
 
     if s.regions.is_empty() {
-        return Err(Error::invalid(origin, "regions", "[]", "at least one region"));
+        return Err(Error::invalid(
+            origin,
+            "regions",
+            "[]",
+            "at least one region",
+        ));
     }
     unique(origin, "regions", s.regions.iter().map(|r| r.name.as_str()))?;
     let mut regions = Vec::new();
@@ -135,7 +173,10 @@ pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
         let on_boundary = regions.iter().any(|p| {
             p.contains(a.position, 1e-6)
                 && p.facets.iter().any(|f| {
-                    let d = f.normal[0] * a.position[0] + f.normal[1] * a.position[1] + f.normal[2] * a.position[2] - f.offset;
+                    let d = f.normal[0] * a.position[0]
+                        + f.normal[1] * a.position[1]
+                        + f.normal[2] * a.position[2]
+                        - f.offset;
                     let align = f.normal[0] * n[0] + f.normal[1] * n[1] + f.normal[2] * n[2];
                     d.abs() <= 1e-6 && align < -1.0 + 1e-6
                 })
@@ -163,9 +204,13 @@ pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
         let resting = s.regions.iter().zip(&regions).any(|(reg, p)| {
             reg.kind == RegionKind::Ground
                 && corners.iter().all(|c| {
-                    p.contains([b.start[0] + c[0], b.start[1] + c[1], b.start[2] + c[2]], 1e-6)
+                    p.contains(
+                        [b.start[0] + c[0], b.start[1] + c[1], b.start[2] + c[2]],
+                        1e-6,
+                    )
                 })
-                && p.floor().is_some_and(|z| (b.start[2] - b.size[2] / 2.0 - z).abs() <= 1e-6)
+                && p.floor()
+                    .is_some_and(|z| (b.start[2] - b.size[2] / 2.0 - z).abs() <= 1e-6)
         });
         if !resting {
             return Err(Error::invalid(
@@ -212,10 +257,20 @@ pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
     }
     let o = &s.objective;
     if !(o.goal_distance.is_finite() && o.goal_distance >= 0.0) {
-        return Err(Error::invalid(origin, "objective.goal_distance", o.goal_distance, "a finite number ≥ 0"));
+        return Err(Error::invalid(
+            origin,
+            "objective.goal_distance",
+            o.goal_distance,
+            "a finite number ≥ 0",
+        ));
     }
     if !(o.force_effort.is_finite() && o.force_effort >= 0.0) {
-        return Err(Error::invalid(origin, "objective.force_effort", o.force_effort, "a finite number ≥ 0"));
+        return Err(Error::invalid(
+            origin,
+            "objective.force_effort",
+            o.force_effort,
+            "a finite number ≥ 0",
+        ));
     }
     Ok(())
 }

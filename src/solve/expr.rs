@@ -258,7 +258,8 @@ mod tests {
         let c = cross3(&vec3([x, y, x]), &const3([0.0, 0.0, 1.0]));
         assert_eq!(c[0].eval(&[1.0, 2.0]), 2.0);
         assert_eq!(c[1].eval(&[1.0, 2.0]), -1.0);
-        let s = (x + x - x * 2.0 + Expr::product(x, y, 1.0) + Expr::product(y, x, 1.0)).simplified();
+        let s =
+            (x + x - x * 2.0 + Expr::product(x, y, 1.0) + Expr::product(y, x, 1.0)).simplified();
         assert!(s.linear.is_empty());
         assert_eq!(s.quadratic, vec![(x, y, 2.0)]);
     }

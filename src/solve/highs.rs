@@ -17,7 +17,11 @@ impl MipBackend for Highs {
     fn solve(&self, model: &MipModel, start: Option<&[f64]>, s: &MipSettings) -> MipSolution {
         let clock = std::time::Instant::now();
         let mut p = ColProblem::default();
-        let rows: Vec<Row> = model.rows.iter().map(|r| p.add_row(r.lower..=r.upper)).collect();
+        let rows: Vec<Row> = model
+            .rows
+            .iter()
+            .map(|r| p.add_row(r.lower..=r.upper))
+            .collect();
         let mut by_col: Vec<Vec<(Row, f64)>> = vec![Vec::new(); model.columns.len()];
         for (i, r) in model.rows.iter().enumerate() {
             for &(v, a) in &r.terms {
@@ -49,7 +53,9 @@ impl MipBackend for Highs {
             H::Unbounded | H::UnboundedOrInfeasible => MipStatus::Unbounded,
             H::ReachedTimeLimit if has_point => MipStatus::TimeLimitFeasible,
             H::ReachedTimeLimit => MipStatus::TimeLimitNoSolution,
-            H::ReachedIterationLimit | H::ReachedSolutionLimit if has_point => MipStatus::WorkLimitFeasible,
+            H::ReachedIterationLimit | H::ReachedSolutionLimit if has_point => {
+                MipStatus::WorkLimitFeasible
+            }
             H::ReachedIterationLimit | H::ReachedSolutionLimit => MipStatus::WorkLimitNoSolution,
             H::ReachedInterrupt => MipStatus::Interrupted,
             other => MipStatus::Other(format!("{other:?}")),

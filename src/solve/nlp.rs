@@ -187,6 +187,32 @@ pub trait NlpBackend: Send + Sync {
     fn solve(&self, problem: &CompiledNlp, settings: &NlpSettings) -> NlpSolution;
 }
 
+/// A scale-free key of the equality e = rhs: coefficients divided by the
+/// first one, rounded, so proportional rows get the same key.
+fn equality_key(e: &Expr, rhs: f64) -> Option<Vec<i64>> {
+    let first = e
+        .linear
+        .first()
+        .map(|t| t.1)
+        .or_else(|| e.quadratic.first().map(|t| t.2))?;
+    if first == 0.0 {
+        return None;
+    }
+    let q = |x: f64| (x / first * 1e9).round() as i64;
+    let mut key = vec![q(rhs - e.constant)];
+    for &(v, a) in &e.linear {
+        key.push(v.index() as i64);
+        key.push(q(a));
+    }
+    key.push(-1);
+    for &(v, w, c) in &e.quadratic {
+        key.push(v.index() as i64);
+        key.push(w.index() as i64);
+        key.push(q(c));
+    }
+    Some(key)
+}
+
 /// A gradient contribution: `jac[slot] += coeff · (x[other] or 1)`.
 #[derive(Debug, Clone, Copy)]
 struct Partial {
@@ -271,10 +297,21 @@ impl CompiledNlp {
         let mut rows = Vec::new();
         let mut row_lower = Vec::new();
         let mut row_upper = Vec::new();
+        // Equality rows that became proportional after substitution (e.g. two
+        // axis-orthogonality rows x·z = 0 once both x are fixed to the same
+        // vector) would make the Jacobian rank-deficient: keep one of each.
+        let mut seen_equalities = std::collections::BTreeSet::<Vec<i64>>::new();
         for r in &model.rows {
             let e = reduce(&r.expr);
             if e.linear.is_empty() && e.quadratic.is_empty() {
                 continue;
+            }
+            if r.lower == r.upper {
+                if let Some(key) = equality_key(&e, r.lower) {
+                    if !seen_equalities.insert(key) {
+                        continue;
+                    }
+                }
             }
             rows.push(e);
             row_lower.push(r.lower);
@@ -434,7 +471,11 @@ impl CompiledNlp {
     pub fn hessian_values(&self, obj_factor: f64, lambda: &[f64], vals: &mut [f64]) {
         vals.iter_mut().for_each(|v| *v = 0.0);
         for &(s, r, c) in &self.hess_terms {
-            let w = if r == usize::MAX { obj_factor } else { lambda[r] };
+            let w = if r == usize::MAX {
+                obj_factor
+            } else {
+                lambda[r]
+            };
             vals[s] += w * c;
         }
     }
@@ -470,7 +511,11 @@ mod tests {
             let mut xm = x0.clone();
             xm[col] -= h;
             let fd = (c.rows[r].eval(&xp) - c.rows[r].eval(&xm)) / (2.0 * h);
-            assert!((fd - jv[k]).abs() < 1e-6, "row {r} col {col}: {fd} vs {}", jv[k]);
+            assert!(
+                (fd - jv[k]).abs() < 1e-6,
+                "row {r} col {col}: {fd} vs {}",
+                jv[k]
+            );
         }
         let mut g = vec![0.0; 3];
         c.gradient(&x0, &mut g);

@@ -84,7 +84,11 @@ impl NlpBackend for Ripopt {
             constr_viol_tol: s.constraint_tolerance,
             max_iter: s.max_iterations,
             max_wall_time: s.time_limit,
-            print_level: if s.log || std::env::var("LIMMS_NLP_LOG").is_ok() { 5 } else { 0 },
+            print_level: if s.log || std::env::var("LIMMS_NLP_LOG").is_ok() {
+                5
+            } else {
+                0
+            },
             ..ripopt::SolverOptions::default()
         };
 

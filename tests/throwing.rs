@@ -1,0 +1,80 @@
+//! End to end, paper experiment 1: the unit throws the box onto a shelf
+//! beyond its reach. Checked with the independent checker and on the
+//! behaviour the scenario is about.
+
+use std::sync::atomic::AtomicBool;
+
+use limms::check::check_plan;
+use limms::formulation::BoxMode;
+use limms::model::{corner_offsets, Polytope};
+use limms::planner::{plan, PlanSettings};
+use limms::scenario::Scenario;
+
+#[test]
+fn throwing_releases_the_box_in_flight_into_the_goal_beyond_reach() {
+    let s = Scenario::load("throwing").unwrap();
+    let mut settings = PlanSettings::default();
+    // Bounded work for the test suite; `limms plan throwing` uses the defaults.
+    settings.admm.iterations = 8;
+    settings.admm.mip.time_limit = 5.0;
+    let p = plan(&s, &settings, &AtomicBool::new(false), &mut |_| {}).unwrap();
+
+    // Verified: the plan's own report and a fresh run of the checker agree.
+    assert!(
+        p.polish.max_violation_after <= 1e-6,
+        "polish left {}",
+        p.polish.max_violation_after
+    );
+    let report = check_plan(&p, 1e-6);
+    assert!(report.passed, "{:#?}", report.families);
+    assert!(p.check.passed);
+
+    let boxes: Vec<_> = p.steps.iter().map(|st| &st.boxes[0]).collect();
+    let last = boxes.len() - 1;
+    // Lands in the goal, at rest.
+    assert_eq!(boxes[last].mode, BoxMode::Stable);
+    let goal = Polytope::from_shape(&s.boxes[0].goal.shape).unwrap();
+    for c in corner_offsets(s.boxes[0].size) {
+        let q = [0, 1, 2].map(|k| boxes[last].position[k] + c[k]);
+        assert!(goal.contains(q, 1e-6), "corner {q:?} outside the goal");
+    }
+    // The goal lies beyond the unit's reach from its anchor.
+    let anchor = s.anchors[0].position;
+    let reach = limms::model::chain_length(&s.robot) + (3.0f64).sqrt() * 0.15;
+    let d = ((0..3)
+        .map(|k| (boxes[last].position[k] - anchor[k]).powi(2))
+        .sum::<f64>())
+    .sqrt();
+    assert!(d > reach + 0.3, "goal distance {d} vs reach {reach}");
+    // The final approach is a throw: held (manipulated) at some knot, then in
+    // free flight — no connection, no force, with a release velocity — for at
+    // least one knot before the landing.
+    let landing = last;
+    let mut k = landing - 1;
+    while boxes[k].mode == BoxMode::Free {
+        assert!(p.steps[k].forces.is_empty());
+        assert!(p.steps[k].units.iter().all(|u| u
+            .connections
+            .iter()
+            .all(|c| !matches!(c.to, limms::formulation::Target::BoxAnchor { .. }))));
+        k -= 1;
+    }
+    assert!(k < landing - 1, "no free-flight knot before the landing");
+    assert_eq!(
+        boxes[k].mode,
+        BoxMode::Manipulated,
+        "the flight does not start from a throw"
+    );
+    let release = &boxes[k + 1];
+    let speed = release.velocity.iter().map(|v| v * v).sum::<f64>().sqrt();
+    assert!(speed > 1.0, "release speed {speed} m/s");
+    // Gravity only in flight: the velocity changes by g·Δt downwards per step.
+    for t in k + 1..landing - 1 {
+        let dt = p.steps[t].dt.unwrap();
+        let dv = boxes[t + 1].velocity[2] - boxes[t].velocity[2];
+        assert!(
+            (dv + s.limits.gravity * dt).abs() < 1e-6,
+            "knot {t}: dv_z {dv}"
+        );
+    }
+}
