@@ -364,6 +364,71 @@ fn solve_knot(
     (kv.read(&sol.x), status)
 }
 
+/// The continuous part with the modes held: with every binary fixed the MIP
+/// is an LP; solve it for the box trajectory, forces and latch moments
+/// closest (L1) to the NLPs' box positions. Its solution satisfies the
+/// dynamics, force limits and arm moment balance exactly. Returns the outcome
+/// with the MIP-side fields filled (modes, states and history are the caller's).
+#[allow(clippy::too_many_arguments)]
+fn finish(
+    s: &Scenario,
+    mip: &MipFormulation,
+    entries: &[Entry],
+    aux: &[(Var, usize)],
+    base_objective: &[f64],
+    nlp_scaled: &[f64],
+    x: &[f64],
+    mip_backend: &dyn MipBackend,
+    settings: &MipSettings,
+) -> AdmmOutcome {
+    let mut last_x = x.to_vec();
+    let mut lp = fixed_modes(&mip.model, &last_x);
+    for (j, c) in lp.columns.iter_mut().enumerate() {
+        c.objective = base_objective[j];
+    }
+    for (i, e) in entries.iter().enumerate() {
+        if let Quantity::BoxPosition(_) = e.what {
+            let (a, row) = aux[i];
+            let c = nlp_scaled[i];
+            lp.rows[row].lower = -c;
+            lp.rows[row + 1].lower = c;
+            lp.columns[a.index()].objective = base_objective[a.index()] + 10.0;
+        }
+    }
+    let lp_sol = mip_backend.solve(&lp, None, settings);
+    if let Some(y) = lp_sol.values {
+        last_x = y;
+    }
+    let v = &mip.vars;
+    let v3 = |a: &[Var; 3]| {
+        [
+            last_x[a[0].index()],
+            last_x[a[1].index()],
+            last_x[a[2].index()],
+        ]
+    };
+    let per_box = |f: &dyn Fn(usize, usize) -> [f64; 3]| -> Vec<Vec<[f64; 3]>> {
+        (0..mip.horizon)
+            .map(|t| (0..s.boxes.len()).map(|b| f(b, t)).collect())
+            .collect()
+    };
+    AdmmOutcome {
+        box_velocity: per_box(&|b, t| v3(&v.box_velocity[b][t])),
+        mip_box_position: per_box(&|b, t| v3(&v.box_position[b][t])),
+        box_arrival: per_box(&|b, t| v3(&v.box_arrival[b][t])),
+        mip_states: (0..mip.horizon)
+            .map(|t| mip_state(mip, s, &last_x, t))
+            .collect(),
+        mip_solution: last_x,
+        modes: Vec::new(),
+        states: Vec::new(),
+        history: Vec::new(),
+        mip_seconds: lp_sol.seconds,
+        nlp_seconds: 0.0,
+        converged: false,
+    }
+}
+
 /// The model with every integer column fixed to its (rounded) value in `x`.
 fn fixed_modes(model: &crate::solve::MipModel, x: &[f64]) -> crate::solve::MipModel {
     let mut lp = model.clone();
@@ -387,6 +452,7 @@ pub fn run(
     settings: &AdmmSettings,
     stop: &std::sync::atomic::AtomicBool,
     progress: &mut dyn FnMut(&IterationReport),
+    on_iterate: &mut dyn FnMut(&AdmmOutcome) -> bool,
 ) -> Result<AdmmOutcome> {
     let entries = layout(mip, s);
     // Consensus aux columns e_i ≥ |scale·x_i − c_i| and their two rows each.
@@ -549,6 +615,27 @@ pub fn run(
         }
         last_x = x.clone();
         start = Some(x);
+        // Offer this iterate (e.g. to polish); the caller may end the loop.
+        let mut candidate = finish(
+            s,
+            mip,
+            &entries,
+            &aux,
+            &base_objective,
+            &nlp_scaled,
+            &last_x,
+            mip_backend,
+            &settings.mip,
+        );
+        mip_total += candidate.mip_seconds;
+        candidate.modes = modes.clone();
+        candidate.states = states.clone();
+        candidate.history = history.clone();
+        candidate.mip_seconds = mip_total;
+        candidate.nlp_seconds = nlp_total;
+        if on_iterate(&candidate) {
+            return Ok(candidate);
+        }
         if res.box_position.mean < settings.tolerance
             && res.joint_position.mean < settings.tolerance
         {
@@ -559,71 +646,22 @@ pub fn run(
             break;
         }
     }
-    // The continuous part with the modes held: with every binary fixed the MIP
-    // is an LP; solve it for the box trajectory, forces and latch moments
-    // closest (L1) to the NLPs' box positions. Its solution satisfies the
-    // dynamics, force limits and arm moment balance exactly.
-    let mut lp = fixed_modes(&mip.model, &last_x);
-    for (j, c) in lp.columns.iter_mut().enumerate() {
-        c.objective = base_objective[j];
-    }
-    for (i, e) in entries.iter().enumerate() {
-        if let Quantity::BoxPosition(_) = e.what {
-            let (a, row) = aux[i];
-            let c = nlp_scaled[i];
-            lp.rows[row].lower = -c;
-            lp.rows[row + 1].lower = c;
-            lp.columns[a.index()].objective = base_objective[a.index()] + 10.0;
-        }
-    }
-    let lp_sol = mip_backend.solve(&lp, None, &settings.mip);
-    mip_total += lp_sol.seconds;
-    if let Some(x) = lp_sol.values {
-        last_x = x;
-    }
-    let v = &mip.vars;
-    let v3 = |a: &[Var; 3]| {
-        [
-            last_x[a[0].index()],
-            last_x[a[1].index()],
-            last_x[a[2].index()],
-        ]
-    };
-    let box_velocity = (0..mip.horizon)
-        .map(|t| {
-            (0..s.boxes.len())
-                .map(|b| v3(&v.box_velocity[b][t]))
-                .collect()
-        })
-        .collect();
-    let mip_box_position = (0..mip.horizon)
-        .map(|t| {
-            (0..s.boxes.len())
-                .map(|b| v3(&v.box_position[b][t]))
-                .collect()
-        })
-        .collect();
-    let mip_states = (0..mip.horizon)
-        .map(|t| mip_state(mip, s, &last_x, t))
-        .collect();
-    let box_arrival = (0..mip.horizon)
-        .map(|t| {
-            (0..s.boxes.len())
-                .map(|b| v3(&v.box_arrival[b][t]))
-                .collect()
-        })
-        .collect();
-    Ok(AdmmOutcome {
-        mip_states,
-        box_arrival,
-        mip_solution: last_x,
-        modes,
-        states,
-        box_velocity,
-        mip_box_position,
-        history,
-        mip_seconds: mip_total,
-        nlp_seconds: nlp_total,
-        converged,
-    })
+    let mut out = finish(
+        s,
+        mip,
+        &entries,
+        &aux,
+        &base_objective,
+        &nlp_scaled,
+        &last_x,
+        mip_backend,
+        &settings.mip,
+    );
+    out.modes = modes;
+    out.states = states;
+    out.history = history;
+    out.mip_seconds += mip_total;
+    out.nlp_seconds = nlp_total;
+    out.converged = converged;
+    Ok(out)
 }

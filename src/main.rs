@@ -49,7 +49,7 @@ enum Command {
         #[arg(long, default_value_t = 15)]
         iterations: usize,
         /// Time limit of every MIP solve, seconds (the incumbent is used when it is hit).
-        #[arg(long, default_value_t = 10.0)]
+        #[arg(long, default_value_t = 5.0)]
         time_limit: f64,
         /// MIP solver.
         #[arg(long, value_enum, default_value_t = MipArg::Highs)]

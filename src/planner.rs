@@ -61,7 +61,19 @@ pub fn plan(
     );
     let mip_backend = settings.mip_solver.backend();
     let nlp_backend = crate::solve::ripopt::Ripopt;
-    let outcome = admm::run(
+    // Polish every ADMM iterate; stop at the first one that polishes to a
+    // feasible plan, otherwise keep the one that came closest.
+    let mut best: Option<(AdmmOutcome, PolishOutcome)> = None;
+    let worst = |p: &PolishOutcome| p.violation_after.iter().cloned().fold(0.0, f64::max);
+    let mut on_iterate = |o: &AdmmOutcome| {
+        let pol = polish::polish(s, &world, o, &nlp_backend, &settings.polish);
+        let feasible = pol.failed_knot.is_none() && worst(&pol) <= settings.check_tolerance;
+        if best.as_ref().is_none_or(|(_, b)| worst(&pol) <= worst(b)) {
+            best = Some((o.clone(), pol));
+        }
+        feasible
+    };
+    let last = admm::run(
         s,
         &world,
         &mut mip,
@@ -70,9 +82,14 @@ pub fn plan(
         &settings.admm,
         stop,
         progress,
+        &mut on_iterate,
     )?;
     let interrupted = stop.load(std::sync::atomic::Ordering::SeqCst);
-    let pol = polish::polish(s, &world, &outcome, &nlp_backend, &settings.polish);
+    let (mut outcome, pol) = best.expect("ADMM offers every iterate");
+    outcome.history = last.history;
+    outcome.mip_seconds = last.mip_seconds;
+    outcome.nlp_seconds = last.nlp_seconds;
+    outcome.converged = last.converged;
     let mut plan = assemble(s, &world, &outcome, &pol, !interrupted);
     plan.stats = Stats {
         mip_solver: mip_backend.name().into(),

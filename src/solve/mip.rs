@@ -267,7 +267,7 @@ impl std::fmt::Display for MipStatus {
 /// Settings of one MIP solve.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MipSettings {
-    /// Wall-clock limit, s (default 10; the incumbent is used when it is hit).
+    /// Wall-clock limit, s (default 5; the incumbent is used when it is hit).
     pub time_limit: f64,
     /// Relative optimality gap at which to stop (default 1e-3).
     pub relative_gap: f64,
@@ -280,7 +280,7 @@ pub struct MipSettings {
 impl Default for MipSettings {
     fn default() -> Self {
         MipSettings {
-            time_limit: 10.0,
+            time_limit: 5.0,
             relative_gap: 1e-3,
             threads: 1,
             log: false,
