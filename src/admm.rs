@@ -511,7 +511,7 @@ pub fn run(
         let Some(x) = sol.values.clone() else {
             if it == 0 {
                 return Err(match sol.status {
-                    crate::solve::MipStatus::Infeasible => Error::Infeasible(crate::error::Infeasibility {
+                    crate::solve::MipStatus::Infeasible | crate::solve::MipStatus::InfeasibleOrUnbounded => Error::Infeasible(crate::error::Infeasibility {
                         family: "mode plan".into(),
                         detail: format!(
                             "the MIP ({} columns, {} binary, {} rows) has no feasible assignment of modes, connections and regions; {} reports {}",

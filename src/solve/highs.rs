@@ -50,7 +50,8 @@ impl MipBackend for Highs {
         let status = match solved.status() {
             H::Optimal => MipStatus::Optimal,
             H::Infeasible => MipStatus::Infeasible,
-            H::Unbounded | H::UnboundedOrInfeasible => MipStatus::Unbounded,
+            H::Unbounded => MipStatus::Unbounded,
+            H::UnboundedOrInfeasible => MipStatus::InfeasibleOrUnbounded,
             H::ReachedTimeLimit if has_point => MipStatus::TimeLimitFeasible,
             H::ReachedTimeLimit => MipStatus::TimeLimitNoSolution,
             H::ReachedIterationLimit | H::ReachedSolutionLimit if has_point => {

@@ -232,6 +232,8 @@ pub enum MipStatus {
     Infeasible,
     /// Unbounded relaxation.
     Unbounded,
+    /// Presolve proved the model infeasible or unbounded without telling which.
+    InfeasibleOrUnbounded,
     /// Interrupted by the user.
     Interrupted,
     /// Any other solver status, with the solver's own text.
