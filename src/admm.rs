@@ -473,10 +473,9 @@ pub fn run(
     let mut history = Vec::new();
     let mut start: Option<Vec<f64>> = None;
     let mut states: Vec<KnotState> = Vec::new();
-    let mut last_x: Vec<f64> = Vec::new();
-    let mut modes: Vec<StepModes> = Vec::new();
     let (mut mip_total, mut nlp_total) = (0.0, 0.0);
     let mut converged = false;
+    let mut last_candidate: Option<AdmmOutcome> = None;
     for it in 0..settings.iterations.max(1) {
         // MIP step: minimise f_obj + W·|var1 − var2 + w|₁.
         for i in 0..entries.len() {
@@ -535,7 +534,7 @@ pub fn run(
                 status: sol.status.to_string(),
             });
         };
-        modes = (0..mip.horizon).map(|t| mip.step_modes(&x, t)).collect();
+        let modes: Vec<StepModes> = (0..mip.horizon).map(|t| mip.step_modes(&x, t)).collect();
         // NLP step: per knot, in parallel.
         let clock = std::time::Instant::now();
         let guesses: Vec<KnotState> = (0..mip.horizon)
@@ -613,7 +612,7 @@ pub fn run(
             weight *= settings.rho;
             dual.iter_mut().for_each(|w| *w /= settings.rho);
         }
-        last_x = x.clone();
+        let last_x = x.clone();
         start = Some(x);
         // Offer this iterate (e.g. to polish); the caller may end the loop.
         let mut candidate = finish(
@@ -628,7 +627,7 @@ pub fn run(
             &settings.mip,
         );
         mip_total += candidate.mip_seconds;
-        candidate.modes = modes.clone();
+        candidate.modes = modes;
         candidate.states = states.clone();
         candidate.history = history.clone();
         candidate.mip_seconds = mip_total;
@@ -636,6 +635,7 @@ pub fn run(
         if on_iterate(&candidate) {
             return Ok(candidate);
         }
+        last_candidate = Some(candidate);
         if res.box_position.mean < settings.tolerance
             && res.joint_position.mean < settings.tolerance
         {
@@ -646,22 +646,7 @@ pub fn run(
             break;
         }
     }
-    let mut out = finish(
-        s,
-        mip,
-        &entries,
-        &aux,
-        &base_objective,
-        &nlp_scaled,
-        &last_x,
-        mip_backend,
-        &settings.mip,
-    );
-    out.modes = modes;
-    out.states = states;
-    out.history = history;
-    out.mip_seconds += mip_total;
-    out.nlp_seconds = nlp_total;
+    let mut out = last_candidate.expect("the loop runs at least once");
     out.converged = converged;
     Ok(out)
 }
