@@ -247,7 +247,7 @@ fn mip_state(mip: &MipFormulation, s: &Scenario, x: &[f64], t: usize) -> KnotSta
                 .insert((b, face), v3(&v.latch_moment[b][face][t]));
         }
     }
-    st.derive_rotations(&s.robot);
+    st.derive_rotations();
     st
 }
 

@@ -90,7 +90,7 @@ pub fn plan(
     outcome.mip_seconds = last.mip_seconds;
     outcome.nlp_seconds = last.nlp_seconds;
     outcome.converged = last.converged;
-    let mut plan = assemble(s, &world, &outcome, &pol, !interrupted);
+    let mut plan = assemble(s, &outcome, &pol, !interrupted);
     plan.stats = Stats {
         mip_solver: mip_backend.name().into(),
         nlp_solver: "ripopt".into(),
@@ -154,13 +154,7 @@ fn connections_of(modes: &StepModes, l: usize) -> Vec<Connection> {
 }
 
 /// Builds the plan from the ADMM modes and the polished states.
-fn assemble(
-    s: &Scenario,
-    world: &World,
-    admm: &AdmmOutcome,
-    pol: &PolishOutcome,
-    complete: bool,
-) -> Plan {
+fn assemble(s: &Scenario, admm: &AdmmOutcome, pol: &PolishOutcome, complete: bool) -> Plan {
     let dt = s.step_durations();
     let mut time = 0.0;
     let mut steps = Vec::new();
@@ -223,7 +217,6 @@ fn assemble(
         });
         time += dt.get(t).copied().unwrap_or(0.0);
     }
-    let _ = world;
     let max = |v: &[f64]| v.iter().cloned().fold(0.0, f64::max);
     Plan {
         schema_version: SCHEMA_VERSION,

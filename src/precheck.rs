@@ -2,7 +2,7 @@
 //! plan can satisfy and say why, with numbers.
 
 use crate::error::{Error, Infeasibility};
-use crate::model::{chain_length, World};
+use crate::model::World;
 use crate::scenario::Scenario;
 use crate::Result;
 
@@ -30,6 +30,5 @@ pub fn precheck(s: &Scenario) -> Result<()> {
             }));
         }
     }
-    let _ = chain_length;
     Ok(())
 }

@@ -15,7 +15,7 @@ fn throwing_releases_the_box_in_flight_into_the_goal_beyond_reach() {
     let s = Scenario::load("throwing").unwrap();
     let mut settings = PlanSettings::default();
     // Bounded work for the test suite; `limms plan throwing` uses the defaults.
-    settings.admm.iterations = 8;
+    settings.admm.iterations = 15;
     settings.admm.mip.time_limit = 5.0;
     let p = plan(&s, &settings, &AtomicBool::new(false), &mut |_| {}).unwrap();
 

@@ -108,7 +108,7 @@ fn orthogonal_to(x: [f64; 3], hint: [f64; 3]) -> [f64; 3] {
 impl KnotState {
     /// Derives link axes and bend axes from joint points (a warm start from
     /// the MIP's points, which obey only relaxed kinematics).
-    pub fn derive_rotations(&mut self, robot: &crate::scenario::Robot) {
+    pub fn derive_rotations(&mut self) {
         self.axes.clear();
         self.bends.clear();
         for pts in &self.points {
@@ -134,7 +134,6 @@ impl KnotState {
             for k in 0..LINKS {
                 z[k] = orthogonal_to(x[k], hint);
             }
-            let _ = robot;
             self.axes.push(x);
             self.bends.push(z);
         }
