@@ -16,7 +16,8 @@ use std::collections::BTreeMap;
 
 use super::{BoxMode, ContactKind, Family, StepModes, UnitMode};
 use crate::model::{
-    corner_offsets, face_offset, End, World, BOX_FACES, FACE_NORMALS, FRAMES, LINKS,
+    corner_offsets, cross, dot, face_offset, sub, End, World, BOX_FACES, FACE_NORMALS, FRAMES,
+    LINKS,
 };
 use crate::scenario::{JointAxis, Scenario};
 use crate::solve::expr::{const3, cross3, dot3, vec3, Vec3};
@@ -57,22 +58,6 @@ pub struct KnotState {
 
 fn norm(v: [f64; 3]) -> f64 {
     (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 fn normalize_or(v: [f64; 3], fallback: [f64; 3]) -> [f64; 3] {

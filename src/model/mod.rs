@@ -4,6 +4,7 @@
 
 mod polytope;
 
+pub(crate) use polytope::{cross, dot, sub};
 pub use polytope::{Facet, Polytope};
 
 use crate::scenario::{JointAxis, Robot, Scenario};
