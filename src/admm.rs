@@ -31,8 +31,17 @@ pub struct AdmmSettings {
     pub initial_weight: f64,
     /// Stop when the mean box and joint position residuals are below this, m (default 1e-3).
     pub tolerance: f64,
-    /// MIP settings of every ADMM MIP solve.
+    /// MIP settings of every ADMM MIP solve after the first.
     pub mip: MipSettings,
+    /// MIP settings of the first solve, which has no warm start: a longer
+    /// time limit (default 120 s) and a stop at the first solution (later
+    /// iterations improve on it).
+    pub first_mip: MipSettings,
+    /// Seed the first MIP with a plan of a smaller team (default true): the
+    /// MIP is solved with units k.. parked (free and still) for the smallest
+    /// k the pre-checks allow, then k + 1, … until one has a solution; that
+    /// plan, extra units idle, starts the full MIP.
+    pub grow_team: bool,
     /// NLP settings of every per-knot solve.
     pub nlp: NlpSettings,
 }
@@ -45,6 +54,12 @@ impl Default for AdmmSettings {
             initial_weight: 1.0,
             tolerance: 1e-3,
             mip: MipSettings::default(),
+            first_mip: MipSettings {
+                time_limit: 120.0,
+                solution_limit: Some(1),
+                ..MipSettings::default()
+            },
+            grow_team: true,
             nlp: NlpSettings {
                 time_limit: 2.0,
                 max_iterations: 200,
@@ -153,7 +168,8 @@ struct Entry {
 enum Quantity {
     BoxPosition(usize),
     Point(usize, usize),
-    Force(usize, usize, usize),
+    /// Force on box b through face s (from whichever unit is latched there).
+    Force(usize, usize),
     LatchMoment(usize, usize),
 }
 
@@ -174,16 +190,14 @@ fn layout(mip: &MipFormulation, s: &Scenario) -> Vec<Entry> {
                 });
             }
             for face in 0..BOX_FACES {
-                for l in 0..s.units.count {
-                    for k in 0..3 {
-                        out.push(Entry {
-                            mip: v.force[b][face][l][t][k],
-                            t,
-                            what: Quantity::Force(b, face, l),
-                            k,
-                            scale: fs,
-                        });
-                    }
+                for k in 0..3 {
+                    out.push(Entry {
+                        mip: v.force[b][face][t][k],
+                        t,
+                        what: Quantity::Force(b, face),
+                        k,
+                        scale: fs,
+                    });
                 }
                 for k in 0..3 {
                     out.push(Entry {
@@ -217,7 +231,12 @@ fn nlp_value(state: &KnotState, q: Quantity, k: usize) -> f64 {
     match q {
         Quantity::BoxPosition(b) => state.box_position[b][k],
         Quantity::Point(l, j) => state.points[l][j][k],
-        Quantity::Force(b, s, l) => state.forces.get(&(b, s, l)).map_or(0.0, |f| f[k]),
+        Quantity::Force(b, s) => state
+            .forces
+            .iter()
+            .filter(|((fb, fs, _), _)| *fb == b && *fs == s)
+            .map(|(_, f)| f[k])
+            .sum(),
         Quantity::LatchMoment(b, s) => state.latch_moments.get(&(b, s)).map_or(0.0, |f| f[k]),
     }
 }
@@ -238,11 +257,12 @@ fn mip_state(mip: &MipFormulation, s: &Scenario, x: &[f64], t: usize) -> KnotSta
             .collect(),
         ..KnotState::default()
     };
+    // The MIP's face force belongs to the unit latched on that face.
+    for &(l, _, b, face, _) in &mip.step_modes(x, t).box_anchor {
+        st.forces.insert((b, face, l), v3(&v.force[b][face][t]));
+    }
     for b in 0..s.boxes.len() {
         for face in 0..BOX_FACES {
-            for l in 0..s.units.count {
-                st.forces.insert((b, face, l), v3(&v.force[b][face][l][t]));
-            }
             st.latch_moments
                 .insert((b, face), v3(&v.latch_moment[b][face][t]));
         }
@@ -262,7 +282,7 @@ fn residuals(entries: &[Entry], x: &[f64], states: &[KnotState]) -> Residuals {
         let key = match e.what {
             Quantity::BoxPosition(b) => (e.t, 0, b, 0, 0),
             Quantity::Point(l, j) => (e.t, 1, l, j, 0),
-            Quantity::Force(b, f, l) => (e.t, 2, b, f, l),
+            Quantity::Force(b, f) => (e.t, 2, b, f, 0),
             Quantity::LatchMoment(b, f) => (e.t, 3, b, f, 0),
         };
         *acc.entry(key).or_default() += d * d;
@@ -323,7 +343,11 @@ fn solve_knot(
         let var = match q {
             Quantity::BoxPosition(b) => Some(kv.box_position[b][k]),
             Quantity::Point(l, j) => Some(kv.points[l][j][k]),
-            Quantity::Force(b, f, l) => kv.forces.get(&(b, f, l)).map(|v| v[k]),
+            Quantity::Force(b, f) => kv
+                .forces
+                .iter()
+                .find(|((fb, fs, _), _)| *fb == b && *fs == f)
+                .map(|(_, v)| v[k]),
             Quantity::LatchMoment(b, f) => kv.latch_moments.get(&(b, f)).map(|v| v[k]),
         };
         if let Some(v) = var {
@@ -440,6 +464,71 @@ fn fixed_modes(model: &crate::solve::MipModel, x: &[f64]) -> crate::solve::MipMo
     lp
 }
 
+/// The error of a MIP solve that returned no point: infeasibility (with the
+/// model's size) in the first iteration, a solver failure otherwise.
+fn mip_error(
+    mip: &MipFormulation,
+    backend: &dyn MipBackend,
+    sol: &crate::solve::MipSolution,
+    it: usize,
+) -> Error {
+    use crate::solve::MipStatus;
+    match sol.status {
+        MipStatus::Infeasible | MipStatus::InfeasibleOrUnbounded if it == 0 => {
+            Error::Infeasible(crate::error::Infeasibility {
+                family: "mode plan".into(),
+                detail: format!(
+                    "the MIP ({} columns, {} binary, {} rows) has no feasible assignment of modes, connections and regions; {} reports {}",
+                    mip.model.columns.len(),
+                    mip.model.integer_count(),
+                    mip.model.rows.len(),
+                    backend.name(),
+                    sol.status
+                ),
+            })
+        }
+        ref st => Error::Solver {
+            solver: backend.name().into(),
+            stage: format!("ADMM iteration {it} MIP"),
+            status: st.to_string(),
+        },
+    }
+}
+
+/// A start for the first MIP from the smallest team that can do the job:
+/// the MIP with units k.. parked, for k from the smallest team the pre-checks
+/// allow up to one less than the whole team. Returns the first solution (a
+/// feasible point of the full MIP, as parked units are merely idle) and the
+/// seconds spent.
+fn seed_from_smaller_team(
+    s: &Scenario,
+    mip: &MipFormulation,
+    backend: &dyn MipBackend,
+    settings: &MipSettings,
+    stop: &std::sync::atomic::AtomicBool,
+) -> (Option<Vec<f64>>, f64) {
+    let mut seconds = 0.0;
+    for k in crate::precheck::smallest_team(s)..s.units.count {
+        if stop.load(std::sync::atomic::Ordering::Relaxed) {
+            break;
+        }
+        let mut parked = mip.clone();
+        parked.park_units(k);
+        let sol = backend.solve(&parked.model, None, settings);
+        seconds += sol.seconds;
+        if std::env::var_os("LIMMS_DEBUG").is_some() {
+            eprintln!(
+                "seed with {k} of {} units: {} in {:.1} s",
+                s.units.count, sol.status, sol.seconds
+            );
+        }
+        if let Some(x) = sol.values {
+            return (Some(x), seconds);
+        }
+    }
+    (None, seconds)
+}
+
 /// Runs ADMM. `stop` is polled between solver calls (Ctrl-C); when it is set the
 /// loop ends after the current call with what it has.
 #[allow(clippy::too_many_arguments)]
@@ -476,6 +565,13 @@ pub fn run(
     let (mut mip_total, mut nlp_total) = (0.0, 0.0);
     let mut converged = false;
     let mut last_candidate: Option<AdmmOutcome> = None;
+    let mut first_seconds = 0.0;
+    if settings.grow_team {
+        let (seed, seconds) =
+            seed_from_smaller_team(s, mip, mip_backend, &settings.first_mip, stop);
+        start = seed;
+        first_seconds = seconds;
+    }
     for it in 0..settings.iterations.max(1) {
         // MIP step: minimise f_obj + W·|var1 − var2 + w|₁.
         for i in 0..entries.len() {
@@ -491,7 +587,19 @@ pub fn run(
                 x[aux[i].0.index()] = (e.scale * x[e.mip.index()] - c).abs();
             }
         }
+        // Without a start, first find any solution (long limit, stop at the
+        // first), then improve it like every later iteration.
+        if start.is_none() {
+            let first = mip_backend.solve(&mip.model, None, &settings.first_mip);
+            first_seconds += first.seconds;
+            if first.values.is_some() {
+                start = first.values;
+            } else {
+                return Err(mip_error(mip, mip_backend, &first, it));
+            }
+        }
         let mut sol = mip_backend.solve(&mip.model, start.as_deref(), &settings.mip);
+        sol.seconds += std::mem::take(&mut first_seconds);
         // With the modes held the rest is an LP: solve it to optimality so the
         // continuous copies are the best the MIP's modes allow, even when the
         // MIP itself stopped at its time limit.
@@ -508,31 +616,7 @@ pub fn run(
         }
         mip_total += sol.seconds;
         let Some(x) = sol.values.clone() else {
-            if it == 0 {
-                return Err(match sol.status {
-                    crate::solve::MipStatus::Infeasible | crate::solve::MipStatus::InfeasibleOrUnbounded => Error::Infeasible(crate::error::Infeasibility {
-                        family: "mode plan".into(),
-                        detail: format!(
-                            "the MIP ({} columns, {} binary, {} rows) has no feasible assignment of modes, connections and regions; {} reports {}",
-                            mip.model.columns.len(),
-                            mip.model.integer_count(),
-                            mip.model.rows.len(),
-                            mip_backend.name(),
-                            sol.status
-                        ),
-                    }),
-                    st => Error::Solver {
-                        solver: mip_backend.name().into(),
-                        stage: format!("ADMM iteration {it} MIP"),
-                        status: st.to_string(),
-                    },
-                });
-            }
-            return Err(Error::Solver {
-                solver: mip_backend.name().into(),
-                stage: format!("ADMM iteration {it} MIP"),
-                status: sol.status.to_string(),
-            });
+            return Err(mip_error(mip, mip_backend, &sol, it));
         };
         let modes: Vec<StepModes> = (0..mip.horizon).map(|t| mip.step_modes(&x, t)).collect();
         // NLP step: per knot, in parallel.

@@ -102,12 +102,13 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Scenarios => {
+            let width = builtin_names().iter().map(|n| n.len()).max().unwrap_or(0);
             for name in builtin_names() {
                 let desc = builtin(name)
                     .and_then(|b| Scenario::from_toml(b.toml, b.name).ok())
                     .map(|s| s.description)
                     .unwrap_or_default();
-                println!("{name:<16} {desc}");
+                println!("{name:<width$}  {desc}");
             }
             ExitCode::SUCCESS
         }

@@ -178,6 +178,7 @@ fn settings() -> MipSettings {
         time_limit: 30.0,
         relative_gap: 1e-2,
         threads: 1,
+        solution_limit: None,
         log: false,
     }
 }

@@ -28,6 +28,18 @@ fn corners(size: [f64; 3], c: V3) -> [V3; 8] {
     out
 }
 
+/// How far (m) a box of `size` centred at `centre` is from lying wholly in
+/// one region: the smallest, over the usable regions, of its worst corner's
+/// distance outside (infinite when no region is usable).
+pub(crate) fn box_outside_every_region(ctx: &Ctx, size: [f64; 3], centre: V3) -> f64 {
+    let cs = corners(size, centre);
+    ctx.regions
+        .iter()
+        .flatten()
+        .map(|poly| cs.iter().map(|c| outside(poly, *c)).fold(0.0, f64::max))
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// Outward direction of an end: base −x of frame 0, tip +x of frame 6.
 pub(crate) fn outward(frames: &[Frame], end: End) -> V3 {
     match end {
@@ -292,10 +304,7 @@ pub(crate) fn regions(ctx: &Ctx, acc: &mut Acc) {
                 .and_then(|r| ctx.regions[r].as_ref());
             let v = match named {
                 Some(poly) => cs.iter().map(|c| outside(poly, *c)).fold(0.0, f64::max),
-                None => usable
-                    .iter()
-                    .map(|poly| cs.iter().map(|c| outside(poly, *c)).fold(0.0, f64::max))
-                    .fold(f64::INFINITY, f64::min),
+                None => box_outside_every_region(ctx, spec.size, bs.position),
             };
             acc.add(v, || {
                 format!(

@@ -1,6 +1,7 @@
 //! `logic`: the paper's logic rules 1–12 with DESIGN.md's readings, read off
 //! the listed modes and connections, plus the continuity (minimum dwell) of
-//! every connection. Every broken rule counts 1.
+//! every connection, and the user rules (`[[require]]` / `[[forbid]]`) of
+//! the scenario. Every broken rule counts 1.
 
 use std::collections::BTreeMap;
 
@@ -8,6 +9,7 @@ use super::{box_mode_name, mode_name, Acc, Ctx};
 use crate::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
 use crate::model::{End, BOX_FACES, FACE_NAMES};
 use crate::output::plan::{Connection, UnitState};
+use crate::scenario::{RuleKind, RuleTarget};
 
 /// A unit end latched to a box face: (unit, end, contact kind).
 type Holder = (usize, EndName, ContactKind);
@@ -359,6 +361,50 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                     });
                 }
             }
+        }
+    }
+}
+
+/// User rules (`[[require]]` / `[[forbid]]` of the embedded scenario): the
+/// named unit or box has (or lacks) the mode at every knot of the range.
+pub(crate) fn user_rules(ctx: &Ctx, acc: &mut Acc) {
+    let rules = match ctx.s.mode_rules("plan.json") {
+        Ok(r) => r,
+        Err(e) => {
+            acc.add(f64::INFINITY, || format!("user rules: {e}"));
+            return;
+        }
+    };
+    let steps = ctx.steps();
+    for r in rules {
+        for t in r.first..=r.last {
+            let Some(step) = steps.get(t) else {
+                acc.add(f64::INFINITY, || format!("{}: knot {t} missing", r.label()));
+                continue;
+            };
+            let (has, what) = match r.target {
+                RuleTarget::Unit(l, m) => (
+                    step.units.get(l).map(|u| u.mode == m),
+                    format!("unit {l} in {}", mode_name(m)),
+                ),
+                RuleTarget::Box(b, m) => (
+                    step.boxes.get(b).map(|x| x.mode == m),
+                    format!("box {b} in {}", box_mode_name(m)),
+                ),
+            };
+            let Some(has) = has else {
+                acc.add(f64::INFINITY, || {
+                    format!("{}: knot {t} lacks the entity", r.label())
+                });
+                continue;
+            };
+            let broken = match r.kind {
+                RuleKind::Require => !has,
+                RuleKind::Forbid => has,
+            };
+            acc.rule(broken, || {
+                format!("knot {t}: {} ({} {what})", r.label(), r.kind.section())
+            });
         }
     }
 }

@@ -58,7 +58,10 @@ pub fn check_plan(plan: &Plan, tolerance: f64) -> CheckReport {
         acc.finish(tolerance)
     };
     families.push(run("structure", true, &structure::structure));
-    families.push(run("logic", true, &logic::logic));
+    families.push(run("logic", true, &|c: &Ctx, a: &mut Acc| {
+        logic::logic(c, a);
+        logic::user_rules(c, a);
+    }));
     families.push(run("initial", false, &geometry::initial));
     families.push(run("kinematics", false, &geometry::kinematics));
     families.push(run("latching", false, &geometry::latching));

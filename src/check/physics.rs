@@ -219,6 +219,21 @@ pub(crate) fn dynamics(ctx: &Ctx, acc: &mut Acc) {
             }
             let v_minus = add(now.velocity, scale(a, dt));
             let p_expect = add(now.position, scale(add(now.velocity, v_minus), 0.5 * dt));
+            // The path between the knots (constant acceleration) stays in free
+            // space at mid-step: p + (3v + v⁻)Δt/8.
+            let p_mid = add(
+                now.position,
+                scale(add(scale(now.velocity, 3.0), v_minus), dt / 8.0),
+            );
+            let e = super::geometry::box_outside_every_region(ctx, spec.size, p_mid);
+            acc.add(e, || {
+                format!(
+                    "knots {t}→{}, box {b}: at mid-step it is at {}, {} m outside every region",
+                    t + 1,
+                    gv(p_mid),
+                    g(e)
+                )
+            });
             let e = dist(next.position, p_expect);
             acc.add(e, || {
                 format!(

@@ -14,7 +14,7 @@
 use super::directions::{directions, inner_scale};
 use super::{BoxMode, Chain, ContactKind, StepModes, UnitMode};
 use crate::model::{chain_length, face_offset, End, World, BOX_FACES, FACE_NORMALS, FRAMES, LINKS};
-use crate::scenario::{GoalMode, Scenario};
+use crate::scenario::{GoalMode, RuleKind, RuleTarget, Scenario};
 use crate::solve::{Expr, MipModel, Var};
 
 /// Three variables of a 3-vector.
@@ -50,6 +50,8 @@ pub struct MipVars {
     pub box_arrival: Vec<Vec<Var3>>,
     /// δ_B: region of the whole box `[b][t][r]`.
     pub box_region: Vec<Vec<Vec<Var>>>,
+    /// Region of the whole box at the middle of step t → t+1 `[b][t][r]`.
+    pub box_mid_region: Vec<Vec<Vec<Var>>>,
     /// z_L: one-hot unit mode `[l][t][UnitMode index]`.
     pub unit_mode: Vec<Vec<[Var; 5]>>,
     /// p_L: joint points `[l][t][j]`.
@@ -64,8 +66,9 @@ pub struct MipVars {
     pub box_anchor: Vec<Vec<BoxAnchorVar>>,
     /// z_Ac / z_Lc per knot.
     pub chains: Vec<Vec<(Chain, Var)>>,
-    /// f: force on box b through face s from unit l `[b][s][l][t]`.
-    pub force: Vec<Vec<Vec<Vec<Var3>>>>,
+    /// f: force on box b through face s `[b][s][t]`, from whichever unit
+    /// is latched there (a face hosts at most one unit).
+    pub force: Vec<Vec<Vec<Var3>>>,
     /// τ: latch moment on box b at face s `[b][s][t]`.
     pub latch_moment: Vec<Vec<Vec<Var3>>>,
 }
@@ -111,14 +114,15 @@ impl MipFormulation {
             dt: s.step_durations(),
             horizon: s.horizon,
         };
-        b.variables();
-        b.logic();
-        b.regions();
-        b.kinematic_relaxations();
-        b.latching();
-        b.forces_and_dynamics();
-        b.continuity();
-        b.initial_and_goal();
+        b.stage("variables", Builder::variables);
+        b.stage("logic", Builder::logic);
+        b.stage("regions", Builder::regions);
+        b.stage("kinematics", Builder::kinematic_relaxations);
+        b.stage("latching", Builder::latching);
+        b.stage("forces", Builder::forces_and_dynamics);
+        b.stage("continuity", Builder::continuity);
+        b.stage("start/goal", Builder::initial_and_goal);
+        b.stage("user rules", Builder::user_rules);
         MipFormulation {
             model: b.m,
             vars: b.v,
@@ -179,6 +183,31 @@ impl MipFormulation {
         }
     }
 
+    /// Keeps units `first..` out of the plan: free at every knot and standing
+    /// still in their start pose. A plan of the remaining units is a plan of
+    /// the whole team, so its solution is a valid start for the full MIP.
+    pub fn park_units(&mut self, first: usize) {
+        let free = 0;
+        for l in first..self.vars.unit_mode.len() {
+            for t in 0..self.horizon {
+                self.model.fix(self.vars.unit_mode[l][t][free], 1.0);
+                if t == 0 {
+                    continue;
+                }
+                for j in 0..FRAMES {
+                    for k in 0..3 {
+                        let (a, b) = (self.vars.point[l][t][j][k], self.vars.point[l][0][j][k]);
+                        self.model.eq(Expr::from(a) - b);
+                    }
+                    for (r, &d) in self.vars.point_region[l][t][j].iter().enumerate() {
+                        self.model
+                            .eq(Expr::from(d) - self.vars.point_region[l][0][j][r]);
+                    }
+                }
+            }
+        }
+    }
+
     /// Fixes every binary to its value in `x` (used to test an assignment or
     /// to solve the continuous part with the modes held).
     pub fn fix_binaries(&mut self, x: &[f64]) {
@@ -201,6 +230,19 @@ struct Builder<'a> {
 }
 
 impl Builder<'_> {
+    /// Runs one family of constraints; with `LIMMS_DEBUG` set, reports its size.
+    fn stage(&mut self, name: &str, family: fn(&mut Self)) {
+        let (rows, cols) = (self.m.rows.len(), self.m.columns.len());
+        family(self);
+        if std::env::var_os("LIMMS_DEBUG").is_some() {
+            eprintln!(
+                "mip {name}: {} rows, {} columns",
+                self.m.rows.len() - rows,
+                self.m.columns.len() - cols
+            );
+        }
+    }
+
     fn units(&self) -> usize {
         self.s.units.count
     }
@@ -270,6 +312,7 @@ impl Builder<'_> {
             self.v.box_velocity.push(vel);
             self.v.box_arrival.push(arr);
             self.v.box_region.push(reg);
+            self.v.box_mid_region.push(Vec::new());
         }
         for _ in 0..l_n {
             let mut modes = Vec::new();
@@ -349,11 +392,7 @@ impl Builder<'_> {
             let mut per_face = Vec::new();
             let mut moments = Vec::new();
             for _ in 0..BOX_FACES {
-                let mut per_unit = Vec::new();
-                for _ in 0..l_n {
-                    per_unit.push((0..t_n).map(|_| self.free3(fmax)).collect());
-                }
-                per_face.push(per_unit);
+                per_face.push((0..t_n).map(|_| self.free3(fmax)).collect());
                 moments.push((0..t_n).map(|_| self.free3(tmax.max(1e-9))).collect());
             }
             self.v.force.push(per_face);
@@ -586,6 +625,49 @@ impl Builder<'_> {
                 }
             }
         }
+        // The path between knots (constant acceleration) stays in free space
+        // at mid-step: p + (3v + v⁻)Δt/8 = ½(p[t] + p[t+1]) + (v − v⁻)Δt/8
+        // in one region (all corners). The second form bounds the big-M: the
+        // chord midpoint is in the workspace and |v⁻ − v| ≤ a_max·Δt.
+        for b in 0..b_n {
+            let half = [
+                self.s.boxes[b].size[0] / 2.0,
+                self.s.boxes[b].size[1] / 2.0,
+                self.s.boxes[b].size[2] / 2.0,
+            ];
+            for t in 0..t_n.saturating_sub(1) {
+                if std::env::var_os("LIMMS_NO_MID").is_some() { break; }
+                let dt = self.dt[t];
+                let (p, q, v, arr) = (
+                    self.v.box_position[b][t],
+                    self.v.box_position[b][t + 1],
+                    self.v.box_velocity[b][t],
+                    self.v.box_arrival[b][t + 1],
+                );
+                let mid: [Expr; 3] = std::array::from_fn(|k| {
+                    0.5 * (Expr::from(p[k]) + q[k]) + (dt / 8.0) * (Expr::from(v[k]) - arr[k])
+                });
+                let a_max = BOX_FACES as f64 * self.s.limits.force_max / self.s.boxes[b].mass
+                    + self.s.limits.gravity;
+                let regs: Vec<Var> = (0..self.world.regions.len())
+                    .map(|_| self.m.binary())
+                    .collect();
+                self.m.eq(sum_vars(&regs) - 1.0);
+                for (r, &delta) in regs.iter().enumerate() {
+                    for f in self.world.regions[r].shrunk_facets(half) {
+                        let e = f.normal[0] * mid[0].clone()
+                            + f.normal[1] * mid[1].clone()
+                            + f.normal[2] * mid[2].clone()
+                            - f.offset;
+                        let sag: f64 =
+                            f.normal.iter().map(|n| n.abs()).sum::<f64>() * a_max * dt * dt / 8.0;
+                        let mm = facet_m(f.normal, f.offset) + sag;
+                        implies_le(&mut self.m, e, delta.into(), mm);
+                    }
+                }
+                self.v.box_mid_region[b].push(regs);
+            }
+        }
         for l in 0..l_n {
             for t in 0..t_n {
                 for j in 0..FRAMES {
@@ -658,9 +740,14 @@ impl Builder<'_> {
                     let step = self.dt[t];
                     // Speeds use the inner polytope: a MIP motion then also
                     // meets the exact (Euclidean) limits that polish enforces.
+                    // Rows that the workspace bounds already imply are left out.
                     for j in 0..FRAMES {
                         let (a, b) = (self.v.point[l][t][j], self.v.point[l][t + 1][j]);
                         for d in directions() {
+                            let reach: f64 = (0..3).map(|k| d[k].abs() * span[k]).sum();
+                            if inner * vp * step >= reach {
+                                continue;
+                            }
                             let e = dot_var(*d, b) - dot_var(*d, a);
                             self.m.range(e, -inner * vp * step, inner * vp * step);
                         }
@@ -680,58 +767,96 @@ impl Builder<'_> {
         }
     }
 
-    /// Latching: a latched end sits on its anchor and its end link points out of it.
+    /// Latching: a latched end sits on its anchor and its end link points out
+    /// of it. An end holds at most one connection, so the rows are aggregated
+    /// per end and target class: p_end = Σ_w z_W,w·a_w when Σ_w z_W,w = 1
+    /// (walls), p_end = p_B + Σ_s z_S,s·o_s when Σ_s z_S,s = 1 (box b), and
+    /// one set of rows per pair of unit ends for chains (either direction,
+    /// arm or leg).
     fn latching(&mut self) {
-        let t_n = self.horizon;
+        let (t_n, l_n, b_n) = (self.horizon, self.units(), self.boxes());
         let lengths = self.s.robot.link_lengths.clone();
         let mm = self.big_m();
         for t in 0..t_n {
-            let walls = self.v.wall[t].clone();
-            for (l, e, w, var) in walls {
-                let a = &self.s.anchors[w];
-                let p_end = self.v.point[l][t][e.frame()];
-                let p_in = self.v.point[l][t][e.inner_frame()];
-                let len = lengths[e.link()];
-                for k in 0..3 {
-                    implies_zero(&mut self.m, p_end[k] - a.position[k], var.into(), mm);
-                    implies_zero(
-                        &mut self.m,
-                        p_in[k] - (a.position[k] + len * a.normal[k]),
-                        var.into(),
-                        mm,
-                    );
+            for l in 0..l_n {
+                for e in End::BOTH {
+                    let p_end = self.v.point[l][t][e.frame()];
+                    let p_in = self.v.point[l][t][e.inner_frame()];
+                    let len = lengths[e.link()];
+                    // Wall / ground anchors.
+                    let walls: Vec<(usize, Var)> = self.v.wall[t]
+                        .iter()
+                        .filter(|c| c.0 == l && c.1 == e)
+                        .map(|c| (c.2, c.3))
+                        .collect();
+                    if !walls.is_empty() {
+                        let active = Expr::sum(walls.iter().map(|&(_, v)| (v, 1.0)));
+                        for k in 0..3 {
+                            let mut at = Expr::from(p_end[k]);
+                            let mut inward = Expr::from(p_in[k]);
+                            for &(w, var) in &walls {
+                                let a = &self.s.anchors[w];
+                                at -= a.position[k] * Expr::from(var);
+                                inward -= (a.position[k] + len * a.normal[k]) * Expr::from(var);
+                            }
+                            implies_zero(&mut self.m, at, active.clone(), mm);
+                            implies_zero(&mut self.m, inward, active.clone(), mm);
+                        }
+                    }
+                    // Box faces, per box.
+                    for b in 0..b_n {
+                        let conns: Vec<(usize, Var)> = self.v.box_anchor[t]
+                            .iter()
+                            .filter(|c| c.unit == l && c.end == e && c.box_index == b)
+                            .map(|c| (c.face, c.var))
+                            .collect();
+                        if conns.is_empty() {
+                            continue;
+                        }
+                        let size = self.s.boxes[b].size;
+                        let mm = mm + size.iter().cloned().fold(0.0, f64::max);
+                        let pb = self.v.box_position[b][t];
+                        let active = Expr::sum(conns.iter().map(|&(_, v)| (v, 1.0)));
+                        for k in 0..3 {
+                            let mut at = Expr::from(p_end[k]) - pb[k];
+                            let mut inward = Expr::from(p_in[k]) - pb[k];
+                            for &(face, var) in &conns {
+                                let o = face_offset(size, face);
+                                let n = FACE_NORMALS[face];
+                                at -= o[k] * Expr::from(var);
+                                inward -= (o[k] + len * n[k]) * Expr::from(var);
+                            }
+                            implies_zero(&mut self.m, at, active.clone(), mm);
+                            implies_zero(&mut self.m, inward, active.clone(), mm);
+                        }
+                    }
                 }
             }
-            let boxc = self.v.box_anchor[t].clone();
-            for c in boxc {
-                let o = face_offset(self.s.boxes[c.box_index].size, c.face);
-                let n = FACE_NORMALS[c.face];
-                let pb = self.v.box_position[c.box_index][t];
-                let p_end = self.v.point[c.unit][t][c.end.frame()];
-                let p_in = self.v.point[c.unit][t][c.end.inner_frame()];
-                let len = lengths[c.end.link()];
-                for k in 0..3 {
-                    implies_zero(&mut self.m, p_end[k] - pb[k] - o[k], c.var.into(), mm);
-                    implies_zero(
-                        &mut self.m,
-                        p_in[k] - pb[k] - (o[k] + len * n[k]),
-                        c.var.into(),
-                        mm,
-                    );
-                }
+            // Chains: the two ends coincide, and the two end links are
+            // collinear and point away from each other.
+            let mut pairs: std::collections::BTreeMap<(usize, usize, usize, usize), Vec<Var>> =
+                Default::default();
+            for (c, var) in &self.v.chains[t] {
+                let a = (c.leader, c.leader_end.index());
+                let b = (c.follower, c.follower_end.index());
+                let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+                pairs
+                    .entry((lo.0, lo.1, hi.0, hi.1))
+                    .or_default()
+                    .push(*var);
             }
-            let chains = self.v.chains[t].clone();
-            for (c, var) in chains {
-                let a_end = self.v.point[c.leader][t][c.leader_end.frame()];
-                let a_in = self.v.point[c.leader][t][c.leader_end.inner_frame()];
-                let b_end = self.v.point[c.follower][t][c.follower_end.frame()];
-                let b_in = self.v.point[c.follower][t][c.follower_end.inner_frame()];
-                let ratio = lengths[c.follower_end.link()] / lengths[c.leader_end.link()];
+            for ((la, ea, lb, eb), vars) in pairs {
+                let (ea, eb) = (End::BOTH[ea], End::BOTH[eb]);
+                let a_end = self.v.point[la][t][ea.frame()];
+                let a_in = self.v.point[la][t][ea.inner_frame()];
+                let b_end = self.v.point[lb][t][eb.frame()];
+                let b_in = self.v.point[lb][t][eb.inner_frame()];
+                let ratio = lengths[eb.link()] / lengths[ea.link()];
+                let active = sum_vars(&vars);
                 for k in 0..3 {
-                    implies_zero(&mut self.m, a_end[k] - b_end[k], var.into(), mm);
-                    // The two end links are collinear and point away from each other.
+                    implies_zero(&mut self.m, a_end[k] - b_end[k], active.clone(), mm);
                     let e = (b_in[k] - b_end[k]) + ratio * (a_in[k] - a_end[k]);
-                    implies_zero(&mut self.m, e, var.into(), mm);
+                    implies_zero(&mut self.m, e, active.clone(), mm);
                 }
             }
         }
@@ -770,60 +895,54 @@ impl Builder<'_> {
                     for k in 0..3 {
                         moment[k] += Expr::from(tau[k]);
                     }
+                    let f = self.v.force[b][face][t];
+                    let conns = self.box_conns(t, |c| c.box_index == b && c.face == face);
+                    let legs = self.box_conns(t, |c| {
+                        c.box_index == b && c.face == face && c.kind == ContactKind::Leg
+                    });
+                    // Shutdown and polyhedral inner ‖f‖ ≤ f_max.
+                    for d in directions() {
+                        let e = dot_var(*d, f);
+                        self.m.le(e.clone() - fmax * inner * sum_vars(&conns));
+                        self.m.le(-e - fmax * inner * sum_vars(&conns));
+                    }
+                    // A leg pushes only while its foot stands on a floor (or on
+                    // an add-leg): f_z ≤ f_max·(1 − leg[l,s] + support[l]).
                     for l in 0..l_n {
-                        let f = self.v.force[b][face][l][t];
-                        let conns = self
-                            .box_conns(t, |c| c.box_index == b && c.face == face && c.unit == l);
-                        let arm = self.box_conns(t, |c| {
-                            c.box_index == b
-                                && c.face == face
-                                && c.unit == l
-                                && c.kind == ContactKind::Arm
-                        });
                         let leg = self.box_conns(t, |c| {
                             c.box_index == b
                                 && c.face == face
                                 && c.unit == l
                                 && c.kind == ContactKind::Leg
                         });
-                        // Shutdown and polyhedral inner ‖f‖ ≤ f_max.
-                        for d in directions() {
-                            let e = dot_var(*d, f);
-                            self.m.le(e.clone() - fmax * inner * sum_vars(&conns));
-                            self.m.le(-e - fmax * inner * sum_vars(&conns));
-                        }
-                        // A leg pushes only while its foot stands on a floor.
                         let gc = self.v.ground_contact[l][t];
                         let out_leg =
                             self.chain_vars(t, |c| c.leader == l && c.kind == ContactKind::Leg);
-                        for k in 0..3 {
-                            let support =
-                                Expr::from(gc[0]) + gc[1] + sum_vars(&out_leg) + sum_vars(&arm);
-                            self.m.le(Expr::from(f[k]) - fmax * support.clone());
-                            self.m.le(-Expr::from(f[k]) - fmax * support);
-                        }
-                        // Friction pyramid (4 facets, inner: |f_x|,|f_y| ≤ μ/√2·f_z).
-                        let is_leg = sum_vars(&leg);
-                        let c = mu / 2f64.sqrt();
-                        let mm = fmax * (1.0 + c);
-                        implies_le(&mut self.m, -Expr::from(f[2]), is_leg.clone(), mm);
-                        for k in 0..2 {
-                            implies_le(&mut self.m, f[k] - c * f[2], is_leg.clone(), mm);
-                            implies_le(
-                                &mut self.m,
-                                -Expr::from(f[k]) - c * f[2],
-                                is_leg.clone(),
-                                mm,
-                            );
-                        }
-                        for k in 0..3 {
-                            total[k] += Expr::from(f[k]);
-                        }
-                        // o × f (linear: o is constant).
-                        moment[0] += o[1] * f[2] - o[2] * f[1];
-                        moment[1] += o[2] * f[0] - o[0] * f[2];
-                        moment[2] += o[0] * f[1] - o[1] * f[0];
+                        let support = Expr::from(gc[0]) + gc[1] + sum_vars(&out_leg);
+                        self.m
+                            .le(Expr::from(f[2]) - fmax * (1.0 - sum_vars(&leg) + support));
                     }
+                    // Friction pyramid of a leg (4 facets, inner: |f_x|,|f_y| ≤ μ/√2·f_z).
+                    let is_leg = sum_vars(&legs);
+                    let c = mu / 2f64.sqrt();
+                    let mm = fmax * (1.0 + c);
+                    implies_le(&mut self.m, -Expr::from(f[2]), is_leg.clone(), mm);
+                    for k in 0..2 {
+                        implies_le(&mut self.m, f[k] - c * f[2], is_leg.clone(), mm);
+                        implies_le(
+                            &mut self.m,
+                            -Expr::from(f[k]) - c * f[2],
+                            is_leg.clone(),
+                            mm,
+                        );
+                    }
+                    for k in 0..3 {
+                        total[k] += Expr::from(f[k]);
+                    }
+                    // o × f (linear: o is constant).
+                    moment[0] += o[1] * f[2] - o[2] * f[1];
+                    moment[1] += o[2] * f[0] - o[0] * f[2];
+                    moment[2] += o[0] * f[1] - o[1] * f[0];
                 }
                 // Moment balance of a manipulated box: Σ o×f + Σ τ = 0.
                 let mmom = 2.0
@@ -904,6 +1023,27 @@ impl Builder<'_> {
         }
     }
 
+    /// `[[require]]` / `[[forbid]]`: the named mode binary is fixed to 1 / 0
+    /// over the rule's knots.
+    fn user_rules(&mut self) {
+        // The scenario is validated before a MIP is built; an invalid rule
+        // here would be a caller bug, and contributes nothing.
+        let rules = self.s.mode_rules("scenario").unwrap_or_default();
+        for r in rules {
+            let value = match r.kind {
+                RuleKind::Require => 1.0,
+                RuleKind::Forbid => 0.0,
+            };
+            for t in r.first..=r.last.min(self.horizon - 1) {
+                let var = match r.target {
+                    RuleTarget::Unit(l, m) => self.v.unit_mode[l][t][m.index()],
+                    RuleTarget::Box(b, m) => self.v.box_mode[b][t][m.index()],
+                };
+                self.m.fix(var, value);
+            }
+        }
+    }
+
     /// Start state (boxes stable at their start, units free in the start
     /// region) and the goal (constraint and L1 distance cost).
     fn initial_and_goal(&mut self) {
@@ -940,15 +1080,13 @@ impl Builder<'_> {
             let we = self.s.objective.force_effort / self.s.limits.force_max;
             if we > 0.0 {
                 for face in 0..BOX_FACES {
-                    for l in 0..l_n {
-                        for t in 0..t_n {
-                            let f = self.v.force[b][face][l][t];
-                            for k in 0..3 {
-                                let a = self.m.continuous(0.0, f64::INFINITY);
-                                self.m.ge(a - f[k]);
-                                self.m.ge(a + f[k]);
-                                self.m.minimize(we * a);
-                            }
+                    for t in 0..t_n {
+                        let f = self.v.force[b][face][t];
+                        for k in 0..3 {
+                            let a = self.m.continuous(0.0, f64::INFINITY);
+                            self.m.ge(a - f[k]);
+                            self.m.ge(a + f[k]);
+                            self.m.minimize(we * a);
                         }
                     }
                 }

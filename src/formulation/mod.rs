@@ -33,6 +33,11 @@ impl BoxMode {
         BoxMode::Manipulated,
         BoxMode::QuadrupedBody,
     ];
+
+    /// Position in [`BoxMode::ALL`] (the MIP's one-hot index).
+    pub fn index(self) -> usize {
+        BoxMode::ALL.iter().position(|&m| m == self).unwrap_or(0)
+    }
 }
 
 /// Mode of a unit (z_L,i in the paper).
@@ -60,6 +65,11 @@ impl UnitMode {
         UnitMode::Leg,
         UnitMode::AddLeg,
     ];
+
+    /// Position in [`UnitMode::ALL`] (the MIP's one-hot index).
+    pub fn index(self) -> usize {
+        UnitMode::ALL.iter().position(|&m| m == self).unwrap_or(0)
+    }
 }
 
 /// Whether a box-anchor connection carries an arm or a leg (z_S,2 / z_S,3).

@@ -9,10 +9,21 @@ pub struct BuiltinScenario {
     pub toml: &'static str,
 }
 
-const BUILTINS: &[BuiltinScenario] = &[BuiltinScenario {
-    name: "throwing",
-    toml: include_str!("../../scenarios/throwing.toml"),
-}];
+macro_rules! builtins {
+    ($($name:literal),* $(,)?) => {
+        &[$(BuiltinScenario {
+            name: $name,
+            toml: include_str!(concat!("../../scenarios/", $name, ".toml")),
+        }),*]
+    };
+}
+
+const BUILTINS: &[BuiltinScenario] = builtins!(
+    "throwing",
+    "light-box",
+    "heavy-box",
+    "heavy-box-forced-arms",
+);
 
 /// Looks up a built-in scenario by name.
 pub fn builtin(name: &str) -> Option<BuiltinScenario> {

@@ -3,9 +3,11 @@
 //! scenarios shipped under `scenarios/`.
 
 mod builtin;
+mod rules;
 mod validate;
 
 pub use builtin::{builtin, builtin_names, BuiltinScenario};
+pub use rules::{ModeRule, ResolvedRule, RuleKind, RuleTarget};
 
 use serde::{Deserialize, Serialize};
 
@@ -42,6 +44,12 @@ pub struct Scenario {
     /// Objective weights.
     #[serde(default)]
     pub objective: ObjectiveWeights,
+    /// User constraints: modes that must hold (`[[require]]`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub require: Vec<ModeRule>,
+    /// User constraints: modes that must not occur (`[[forbid]]`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub forbid: Vec<ModeRule>,
 }
 
 /// Step durations: a single Δt or one per step.

@@ -272,5 +272,6 @@ pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
             "a finite number ≥ 0",
         ));
     }
+    s.mode_rules(origin)?;
     Ok(())
 }

@@ -46,6 +46,9 @@ impl MipBackend for Cbc {
         };
         param(&mut m, "seconds", format!("{}", s.time_limit.max(0.01)));
         param(&mut m, "ratioGap", format!("{}", s.relative_gap));
+        if let Some(n) = s.solution_limit {
+            param(&mut m, "maxSolutions", format!("{}", n.max(1)));
+        }
         if s.threads > 1 {
             param(&mut m, "threads", format!("{}", s.threads));
         }

@@ -38,6 +38,12 @@ impl MipBackend for Highs {
         m.set_option("mip_rel_gap", s.relative_gap);
         m.set_option("threads", s.threads.max(1) as i32);
         m.set_option("random_seed", 0);
+        if let Some(n) = s.solution_limit {
+            m.set_option(
+                "mip_max_improving_sols",
+                n.clamp(1, i32::MAX as usize) as i32,
+            );
+        }
         if let Some(x) = start {
             if m.try_set_solution(Some(x), None, None, None).is_err() {
                 // A start of the wrong length is a bug in the caller; solve cold.

@@ -275,6 +275,9 @@ pub struct MipSettings {
     pub relative_gap: f64,
     /// Solver threads (default 1, for determinism).
     pub threads: usize,
+    /// Stop after this many improving solutions (default none: run to the
+    /// gap or the time limit).
+    pub solution_limit: Option<usize>,
     /// Print the solver log.
     pub log: bool,
 }
@@ -285,6 +288,7 @@ impl Default for MipSettings {
             time_limit: 5.0,
             relative_gap: 1e-3,
             threads: 1,
+            solution_limit: None,
             log: false,
         }
     }
