@@ -14,6 +14,7 @@ use crate::formulation::mip::MipFormulation;
 use crate::formulation::nlp::{KnotState, NlpBuilder};
 use crate::formulation::StepModes;
 use crate::model::{World, BOX_FACES, FRAMES, LINKS};
+use crate::progress::{Progress, Stage};
 use crate::scenario::Scenario;
 use crate::solve::{
     CompiledNlp, Expr, MipBackend, MipSettings, NlpBackend, NlpSettings, NlpStatus, Var,
@@ -451,7 +452,7 @@ pub fn run(
     nlp_backend: &dyn NlpBackend,
     settings: &AdmmSettings,
     stop: &std::sync::atomic::AtomicBool,
-    progress: &mut dyn FnMut(&IterationReport),
+    progress: &mut dyn FnMut(Progress<'_>),
     on_iterate: &mut dyn FnMut(&AdmmOutcome) -> bool,
 ) -> Result<AdmmOutcome> {
     let entries = layout(mip, s);
@@ -491,6 +492,10 @@ pub fn run(
                 x[aux[i].0.index()] = (e.scale * x[e.mip.index()] - c).abs();
             }
         }
+        progress(Progress::Stage {
+            iteration: it,
+            stage: Stage::Mip,
+        });
         let mut sol = mip_backend.solve(&mip.model, start.as_deref(), &settings.mip);
         // With the modes held the rest is an LP: solve it to optimality so the
         // continuous copies are the best the MIP's modes allow, even when the
@@ -536,6 +541,10 @@ pub fn run(
         };
         let modes: Vec<StepModes> = (0..mip.horizon).map(|t| mip.step_modes(&x, t)).collect();
         // NLP step: per knot, in parallel.
+        progress(Progress::Stage {
+            iteration: it,
+            stage: Stage::Nlp,
+        });
         let clock = std::time::Instant::now();
         let guesses: Vec<KnotState> = (0..mip.horizon)
             .map(|t| {
@@ -600,7 +609,7 @@ pub fn run(
             nlp_failures: failures,
             weight,
         };
-        progress(&report);
+        progress(Progress::Iteration(&report));
         history.push(report);
         // Dual update and weight schedule.
         for (i, e) in entries.iter().enumerate() {
@@ -615,6 +624,10 @@ pub fn run(
         let last_x = x.clone();
         start = Some(x);
         // Offer this iterate (e.g. to polish); the caller may end the loop.
+        progress(Progress::Stage {
+            iteration: it,
+            stage: Stage::Iterate,
+        });
         let mut candidate = finish(
             s,
             mip,

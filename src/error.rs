@@ -82,6 +82,14 @@ pub enum Error {
     /// A plan file is malformed or inconsistent.
     #[error("plan: {0}")]
     Plan(String),
+    /// A plot or the viewer could not be drawn.
+    #[error("{path}: cannot render: {message}")]
+    Render {
+        /// The output file concerned.
+        path: PathBuf,
+        /// What went wrong.
+        message: String,
+    },
 }
 
 /// Result alias of the library.

@@ -18,6 +18,7 @@ pub mod output;
 pub mod planner;
 pub mod polish;
 pub mod precheck;
+pub mod progress;
 pub mod scenario;
 pub mod solve;
 

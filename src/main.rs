@@ -1,6 +1,8 @@
 //! The `limms` command line: parses arguments, calls the library, prints.
 
-use std::path::PathBuf;
+mod terminal;
+
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -12,6 +14,7 @@ use limms::planner::{plan, PlanSettings};
 use limms::scenario::{builtin, builtin_names, Scenario};
 use limms::solve::MipSolverChoice;
 use limms::Error;
+use terminal::{Output, Reporter};
 
 /// Exit codes (documented in README.md).
 mod exit {
@@ -55,8 +58,20 @@ enum Command {
         #[arg(long, value_enum, default_value_t = MipArg::Highs)]
         mip: MipArg,
         /// Print nothing but errors.
-        #[arg(long)]
+        #[arg(long, conflicts_with = "json_log")]
         quiet: bool,
+        /// Print one JSON object per line on stdout instead of the human
+        /// output: one per ADMM iteration, then a final `done` (docs/outputs.md).
+        #[arg(long)]
+        json_log: bool,
+    },
+    /// Rebuild viewer.html and the plots (convergence.png/.svg, forces.png) from a plan.json.
+    Render {
+        /// plan.json to render.
+        plan: PathBuf,
+        /// Output directory (default: the plan's directory).
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
     /// Write the scenario's first ADMM MIP (modes, regions, dynamics) as free MPS.
     ExportMip {
@@ -89,7 +104,7 @@ fn code_of(e: &Error) -> u8 {
         Error::Parse { .. } | Error::Invalid { .. } | Error::Plan(_) => exit::INVALID_INPUT,
         Error::Infeasible(_) => exit::INFEASIBLE,
         Error::Solver { .. } => exit::SOLVER_FAILURE,
-        Error::Io { .. } => exit::IO,
+        Error::Io { .. } | Error::Render { .. } => exit::IO,
     }
 }
 
@@ -118,7 +133,16 @@ fn main() -> ExitCode {
             time_limit,
             mip,
             quiet,
-        } => run_plan(&scenario, out, iterations, time_limit, mip, quiet),
+            json_log,
+        } => {
+            let output = match (quiet, json_log) {
+                (_, true) => Output::Json,
+                (true, false) => Output::Quiet,
+                (false, false) => Output::Human,
+            };
+            run_plan(&scenario, out, iterations, time_limit, mip, output)
+        }
+        Command::Render { plan, out } => run_render(&plan, out),
         Command::ExportMip { scenario, file } => {
             let s = match Scenario::load(&scenario) {
                 Ok(s) => s,
@@ -154,7 +178,7 @@ fn run_plan(
     iterations: usize,
     time_limit: f64,
     mip: MipArg,
-    quiet: bool,
+    output: Output,
 ) -> ExitCode {
     let scenario = match Scenario::load(name) {
         Ok(s) => s,
@@ -189,34 +213,16 @@ fn run_plan(
         let _ = ctrlc::set_handler(move || stop.store(true, Ordering::SeqCst));
     }
     let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&scenario.name));
-    if !quiet {
-        println!(
-            "planning `{}`: T = {} knots, {} unit(s), {} box(es)",
-            scenario.name,
-            scenario.horizon,
-            scenario.units.count,
-            scenario.boxes.len()
-        );
-    }
-    let mut progress = |r: &limms::admm::IterationReport| {
-        if !quiet {
-            println!(
-                "  iter {:>2}  r_pB {:.2e}/{:.2e}  r_pL {:.2e}/{:.2e}  r_RL {:.2e}/{:.2e}  MIP {:>6.2}s ({})  NLP {:>6.2}s{}",
-                r.iteration,
-                r.residuals.box_position.mean,
-                r.residuals.box_position.max,
-                r.residuals.joint_position.mean,
-                r.residuals.joint_position.max,
-                r.residuals.joint_rotation.mean,
-                r.residuals.joint_rotation.max,
-                r.mip_seconds,
-                r.mip_status,
-                r.nlp_seconds,
-                if r.nlp_failures > 0 { format!("  ({} knot NLPs not converged)", r.nlp_failures) } else { String::new() }
-            );
-        }
-    };
-    let result = plan(&scenario, &settings, &stop, &mut progress);
+    let mut reporter = Reporter::new(output);
+    reporter.line(&format!(
+        "planning `{}`: T = {} knots, {} unit(s), {} box(es)",
+        scenario.name,
+        scenario.horizon,
+        scenario.units.count,
+        scenario.boxes.len()
+    ));
+    let result = plan(&scenario, &settings, &stop, &mut |e| reporter.progress(e));
+    reporter.finish();
     let p = match result {
         Ok(p) => p,
         Err(e) => return fail(e),
@@ -225,10 +231,29 @@ fn run_plan(
     if let Err(e) = limms::output::write_plan(&path, &p) {
         return fail(e);
     }
-    if !quiet {
+    let rendered = match limms::output::write_renderings(&dir, &p) {
+        Ok(files) => files,
+        Err(e) => return fail(e),
+    };
+    if output == Output::Human {
         print_summary(&p);
         println!("wrote {}", path.display());
+        for f in &rendered {
+            println!("wrote {}", f.display());
+        }
     }
+    reporter.json(
+        "done",
+        serde_json::json!({
+            "plan": path,
+            "files": rendered,
+            "complete": p.complete,
+            "check_passed": p.check.passed,
+            "max_violation": p.check.max_violation,
+            "iterations": p.admm.iterations.len(),
+            "total_seconds": p.stats.total_seconds,
+        }),
+    );
     if !p.complete {
         eprintln!("interrupted: wrote the best plan so far (\"complete\": false)");
         return ExitCode::from(exit::INTERRUPTED);
@@ -288,7 +313,7 @@ fn print_summary(p: &Plan) {
     );
 }
 
-fn run_check(path: &std::path::Path, scenario: Option<&str>, tolerance: f64) -> ExitCode {
+fn run_check(path: &Path, scenario: Option<&str>, tolerance: f64) -> ExitCode {
     let p = match limms::output::read_plan(path) {
         Ok(p) => p,
         Err(e) => return fail(e),
@@ -330,5 +355,40 @@ fn run_check(path: &std::path::Path, scenario: Option<&str>, tolerance: f64) -> 
         ExitCode::SUCCESS
     } else {
         ExitCode::from(exit::CHECK_FAILED)
+    }
+}
+
+fn run_render(path: &Path, out: Option<PathBuf>) -> ExitCode {
+    let p = match limms::output::read_plan(path) {
+        Ok(p) => p,
+        Err(e) => return fail(e),
+    };
+    // The viewer needs a well-formed plan (counts, indices, finite numbers);
+    // the other checker families may fail: the page shows the plan's verdict.
+    let report = limms::check::check_plan(&p, 1e-6);
+    if let Some(f) = report
+        .families
+        .iter()
+        .find(|f| f.family == "structure" && !f.passed)
+    {
+        return fail(Error::Plan(format!(
+            "{}: not a well-formed plan: {}",
+            path.display(),
+            f.worst
+        )));
+    }
+    let dir = out.unwrap_or_else(|| {
+        path.parent()
+            .filter(|d| !d.as_os_str().is_empty())
+            .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
+    });
+    match limms::output::write_renderings(&dir, &p) {
+        Ok(files) => {
+            for f in files {
+                println!("wrote {}", f.display());
+            }
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(e),
     }
 }

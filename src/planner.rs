@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
 
-use crate::admm::{self, AdmmOutcome, AdmmSettings, IterationReport};
+use crate::admm::{self, AdmmOutcome, AdmmSettings};
 use crate::formulation::mip::MipFormulation;
 use crate::formulation::nlp::KnotState;
 use crate::formulation::{ContactKind, EndName, Family, StepModes};
@@ -43,12 +43,13 @@ impl Default for PlanSettings {
 }
 
 /// Plans a scenario end to end. `stop` ends ADMM early (Ctrl-C); the plan is
-/// then marked incomplete. `progress` sees every ADMM iteration.
+/// then marked incomplete. `progress` sees every ADMM iteration and the
+/// start of every long solver step.
 pub fn plan(
     s: &Scenario,
     settings: &PlanSettings,
     stop: &AtomicBool,
-    progress: &mut dyn FnMut(&IterationReport),
+    progress: &mut dyn FnMut(crate::progress::Progress<'_>),
 ) -> Result<Plan> {
     let clock = std::time::Instant::now();
     crate::precheck::precheck(s)?;

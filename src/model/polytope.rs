@@ -242,6 +242,40 @@ impl Polytope {
         }
         (lo, hi)
     }
+
+    /// The polygon of every facet: the vertices on its plane, ordered
+    /// counter-clockwise seen from outside (for drawing).
+    pub fn faces(&self) -> Vec<Vec<[f64; 3]>> {
+        let scale = self
+            .vertices
+            .iter()
+            .flatten()
+            .fold(1.0f64, |m, x| m.max(x.abs()));
+        let mut out = Vec::with_capacity(self.facets.len());
+        for f in &self.facets {
+            let on: Vec<[f64; 3]> = self
+                .vertices
+                .iter()
+                .copied()
+                .filter(|v| (dot(f.normal, *v) - f.offset).abs() <= 1e-6 * scale)
+                .collect();
+            let Some(&first) = on.first() else { continue };
+            let n = on.len() as f64;
+            let c = on.iter().fold([0.0; 3], |c, v| {
+                [c[0] + v[0] / n, c[1] + v[1] / n, c[2] + v[2] / n]
+            });
+            let u = sub(first, c);
+            let w = cross(f.normal, u);
+            let angle = |v: &[f64; 3]| {
+                let d = sub(*v, c);
+                dot(d, w).atan2(dot(d, u))
+            };
+            let mut poly = on.clone();
+            poly.sort_by(|a, b| angle(a).total_cmp(&angle(b)));
+            out.push(poly);
+        }
+        out
+    }
 }
 
 #[cfg(test)]
@@ -259,6 +293,14 @@ mod tests {
         assert!(s
             .iter()
             .any(|f| f.normal[0] > 0.99 && (f.offset - 0.75).abs() < 1e-12));
+        let faces = p.faces();
+        assert_eq!(faces.len(), 6);
+        for (face, f) in faces.iter().zip(&p.facets) {
+            assert_eq!(face.len(), 4);
+            // Counter-clockwise seen from outside: the polygon's normal is the facet's.
+            let n = cross(sub(face[1], face[0]), sub(face[2], face[0]));
+            assert!(dot(n, f.normal) > 0.0);
+        }
     }
 
     #[test]

@@ -1,8 +1,11 @@
-//! Outputs: plan.json and its atomic writer.
+//! Outputs: plan.json and its atomic writer, and what is rendered from a
+//! plan: `viewer.html` and the plots (documented in docs/outputs.md).
 
 pub mod plan;
+pub mod plots;
+pub mod viewer;
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use crate::{Error, Result};
 
@@ -39,4 +42,22 @@ pub fn read_plan(path: &Path) -> Result<plan::Plan> {
         source,
     })?;
     serde_json::from_str(&text).map_err(|e| Error::Plan(format!("{}: {e}", path.display())))
+}
+
+/// Writes everything rendered from a plan into `dir`, each file atomically:
+/// `viewer.html`, `convergence.png`, `convergence.svg` and `forces.png`.
+/// Returns the paths written, in that order.
+pub fn write_renderings(dir: &Path, plan: &plan::Plan) -> Result<Vec<PathBuf>> {
+    let html = dir.join("viewer.html");
+    let conv_png = dir.join("convergence.png");
+    let conv_svg = dir.join("convergence.svg");
+    let forces = dir.join("forces.png");
+    write_atomic(&html, viewer::viewer_html(plan)?.as_bytes())?;
+    write_atomic(&conv_png, &plots::convergence_png(plan, &conv_png)?)?;
+    write_atomic(
+        &conv_svg,
+        plots::convergence_svg(plan, &conv_svg)?.as_bytes(),
+    )?;
+    write_atomic(&forces, &plots::forces_png(plan, &forces)?)?;
+    Ok(vec![html, conv_png, conv_svg, forces])
 }

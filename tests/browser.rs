@@ -1,0 +1,211 @@
+//! viewer.html in headless Chromium: the page renders a non-blank WebGL
+//! scene, holds the plan's units, boxes and regions, and moving the time
+//! slider moves the units, interpolating between knots.
+//!
+//! A separate test target that plain `cargo test` leaves out (`test = false`
+//! in Cargo.toml): `cargo test --release --test browser` runs it, and then
+//! a missing Chromium is a failure, not a skip. The browser is
+//! `$LIMMS_CHROMIUM`, else the first of `chromium`, `chromium-browser`,
+//! `google-chrome` on PATH.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use common::{decode_png, fixture, std_dev, temp_dir};
+use limms::output::plan::Plan;
+
+fn chromium() -> PathBuf {
+    if let Some(p) = std::env::var_os("LIMMS_CHROMIUM") {
+        return PathBuf::from(p);
+    }
+    let path = std::env::var_os("PATH").unwrap_or_default();
+    for name in ["chromium", "chromium-browser", "google-chrome"] {
+        for dir in std::env::split_paths(&path) {
+            let candidate = dir.join(name);
+            if candidate.is_file() {
+                return candidate;
+            }
+        }
+    }
+    panic!(
+        "the browser tests need Chromium and none was found (set LIMMS_CHROMIUM or \
+         `apt-get install -y chromium`)"
+    );
+}
+
+/// Runs headless Chromium on `url` with `mode` (`--dump-dom` or
+/// `--screenshot=…`); returns stdout.
+fn run_chromium(url: &str, mode: &str, profile: &Path) -> String {
+    let out = Command::new(chromium())
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--use-angle=swiftshader",
+            "--enable-unsafe-swiftshader",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--hide-scrollbars",
+            "--window-size=1280,800",
+            "--virtual-time-budget=10000",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .arg(mode)
+        .arg(url)
+        .output()
+        .unwrap_or_else(|e| panic!("cannot start {}: {e}", chromium().display()));
+    assert!(
+        out.status.success(),
+        "chromium failed ({}): {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// Writes viewer.html of the fixture into a fresh directory.
+fn page(name: &str) -> (Plan, PathBuf) {
+    let p = fixture();
+    let dir = temp_dir(name);
+    limms::output::write_renderings(&dir, &p).unwrap();
+    (p, dir)
+}
+
+/// The selftest state the page writes into `<pre id="state">`.
+fn selftest_state(dom: &str) -> serde_json::Value {
+    let start = dom
+        .find("<pre id=\"state\"")
+        .and_then(|i| dom[i..].find('>').map(|j| i + j + 1))
+        .unwrap_or_else(|| {
+            panic!(
+                "no #state element in the DOM:\n{}",
+                &dom[..dom.len().min(2000)]
+            )
+        });
+    let end = start + dom[start..].find("</pre>").expect("#state closes");
+    let text = dom[start..end]
+        .replace("&quot;", "\"")
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&amp;", "&");
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("#state is not JSON ({e}): {text}"))
+}
+
+fn positions(v: &serde_json::Value) -> Vec<Vec<[f64; 3]>> {
+    serde_json::from_value(v.clone()).expect("unit positions")
+}
+
+fn max_diff(a: &[Vec<[f64; 3]>], b: &[Vec<[f64; 3]>]) -> f64 {
+    let mut m = 0.0f64;
+    for (ua, ub) in a.iter().zip(b) {
+        assert_eq!(ua.len(), ub.len());
+        for (pa, pb) in ua.iter().zip(ub) {
+            for k in 0..3 {
+                m = m.max((pa[k] - pb[k]).abs());
+            }
+        }
+    }
+    m
+}
+
+/// Frame positions of every unit at knot `k`, linearly blended towards knot
+/// `k + 1` by `s`.
+fn plan_positions(p: &Plan, k: usize, s: f64) -> Vec<Vec<[f64; 3]>> {
+    let next = (k + 1).min(p.steps.len() - 1);
+    p.steps[k]
+        .units
+        .iter()
+        .zip(&p.steps[next].units)
+        .map(|(a, b)| {
+            a.frames
+                .iter()
+                .zip(&b.frames)
+                .map(|(fa, fb)| {
+                    [0, 1, 2].map(|i| fa.position[i] + s * (fb.position[i] - fa.position[i]))
+                })
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn viewer_holds_the_plan_and_the_slider_moves_the_units() {
+    let (p, dir) = page("browser-dom");
+    // Knot 0, halfway through step 0 (dt = 1 s), knot 4, and the end.
+    let t4 = p.steps[4].time;
+    let end = p.steps.last().unwrap().time;
+    let half = p.steps[0].dt.unwrap() / 2.0;
+    let url = format!(
+        "file://{}#selftest=0,{half},{t4},{end}",
+        dir.join("viewer.html").display()
+    );
+    let dom = run_chromium(&url, "--dump-dom", &dir.join("profile"));
+    let state = selftest_state(&dom);
+    assert_eq!(state["ok"], true, "{state}");
+
+    let counts = &state["counts"];
+    let s = &p.scenario;
+    assert_eq!(counts["units"], s.units.count as u64, "{counts}");
+    assert_eq!(counts["boxes"], s.boxes.len() as u64, "{counts}");
+    assert_eq!(counts["regions"], s.regions.len() as u64, "{counts}");
+    assert_eq!(counts["goals"], s.boxes.len() as u64, "{counts}");
+    assert_eq!(counts["wall_anchors"], s.anchors.len() as u64, "{counts}");
+    assert_eq!(counts["steps"], p.steps.len() as u64, "{counts}");
+    assert!((state["duration"].as_f64().unwrap() - end).abs() < 1e-9);
+
+    let samples = state["samples"].as_array().expect("samples");
+    assert_eq!(samples.len(), 4);
+    let at = |i: usize| positions(&samples[i]["units"]);
+    // The slider shows the plan's frames at the knots and blends between them.
+    assert!(max_diff(&at(0), &plan_positions(&p, 0, 0.0)) < 1e-9);
+    assert!(max_diff(&at(1), &plan_positions(&p, 0, 0.5)) < 1e-9);
+    assert!(max_diff(&at(2), &plan_positions(&p, 4, 0.0)) < 1e-9);
+    let last = p.steps.len() - 1;
+    assert!(max_diff(&at(3), &plan_positions(&p, last, 0.0)) < 1e-9);
+    // Moving the slider changes the poses.
+    assert!(max_diff(&at(0), &at(2)) > 0.1, "the unit did not move");
+    assert_eq!(samples[2]["step"], 4);
+    assert_eq!(samples[0]["label"], "t=0: box stable, unit 0 free");
+    assert_eq!(samples[2]["label"], "t=4: box manipulated, unit 0 arm");
+    assert_eq!(samples[2]["forces"], 1, "one contact-force arrow at knot 4");
+    // The box follows the plan at the knots.
+    let box4: Vec<f64> = serde_json::from_value(samples[2]["boxes"][0].clone()).unwrap();
+    for k in 0..3 {
+        assert!((box4[k] - p.steps[4].boxes[0].position[k]).abs() < 1e-9);
+    }
+    // WebGL drew a scene, not a blank canvas.
+    let canvas = &state["canvas"];
+    assert!(
+        canvas["std"].as_f64().unwrap() > 5.0,
+        "blank canvas: {canvas}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn viewer_screenshot_is_not_blank() {
+    let (p, dir) = page("browser-shot");
+    let shot = dir.join("viewer.png");
+    let url = format!(
+        "file://{}#selftest={}",
+        dir.join("viewer.html").display(),
+        p.steps[4].time
+    );
+    run_chromium(
+        &url,
+        &format!("--screenshot={}", shot.display()),
+        &dir.join("profile"),
+    );
+    let (w, h, luma) = decode_png(&shot);
+    assert_eq!((w, h), (1280, 800));
+    assert!(std_dev(&luma) > 10.0, "the screenshot looks blank");
+    // The 3D view (the middle band between the panels) is not uniform either.
+    let band: Vec<f64> = luma[(w * h / 3) as usize..(w * h / 2) as usize].to_vec();
+    assert!(std_dev(&band) > 3.0, "the 3D view looks blank");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,0 +1,57 @@
+//! Helpers shared by the output tests (`tests/outputs.rs`, `tests/browser.rs`).
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+use limms::output::plan::Plan;
+
+/// The committed plan of `limms plan throwing` (see tests/fixtures/README.md).
+pub const FIXTURE: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/fixtures/throwing.plan.json"
+);
+
+/// Reads the fixture plan.
+pub fn fixture() -> Plan {
+    limms::output::read_plan(Path::new(FIXTURE)).expect("the fixture plan reads")
+}
+
+/// A fresh, empty directory under the system temp dir, unique to this
+/// process and `name`.
+pub fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("limms-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+/// Decodes an 8-bit RGB or RGBA PNG: (width, height, luminance per pixel).
+pub fn decode_png(path: &Path) -> (u32, u32, Vec<f64>) {
+    let file = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let decoder = png::Decoder::new(std::io::BufReader::new(file));
+    let mut reader = decoder
+        .read_info()
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader
+        .next_frame(&mut buf)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert_eq!(info.bit_depth, png::BitDepth::Eight, "{}", path.display());
+    let channels = match info.color_type {
+        png::ColorType::Rgb => 3,
+        png::ColorType::Rgba => 4,
+        other => panic!("{}: unexpected colour type {other:?}", path.display()),
+    };
+    let luma = buf[..info.buffer_size()]
+        .chunks(channels)
+        .map(|p| 0.299 * p[0] as f64 + 0.587 * p[1] as f64 + 0.114 * p[2] as f64)
+        .collect();
+    (info.width, info.height, luma)
+}
+
+/// Standard deviation of a sample.
+pub fn std_dev(v: &[f64]) -> f64 {
+    let n = v.len().max(1) as f64;
+    let mean = v.iter().sum::<f64>() / n;
+    (v.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / n).sqrt()
+}

@@ -1,0 +1,211 @@
+//! What `limms plan` and `limms render` write next to plan.json: the plots
+//! decode at their documented size and plot exactly the plan's numbers, the
+//! viewer is one self-contained page, and `limms render` fails cleanly on
+//! bad input. Runs on the committed fixture plan (no planning).
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+use common::{decode_png, fixture, std_dev, temp_dir, FIXTURE};
+use limms::output::plots::{convergence_series, force_series, CONVERGENCE_SIZE, FORCES_SIZE};
+
+#[test]
+fn fixture_plan_passes_the_checker() {
+    // The fixture must stay a valid plan of the current schema and checker;
+    // tests/fixtures/README.md says how to regenerate it.
+    let p = fixture();
+    let report = limms::check::check_plan(&p, 1e-6);
+    assert!(report.passed, "{:#?}", report.families);
+}
+
+#[test]
+fn convergence_series_are_the_plans_residuals() {
+    let p = fixture();
+    let series = convergence_series(&p);
+    let labels: Vec<&str> = series.iter().map(|s| s.label.as_str()).collect();
+    assert_eq!(
+        labels,
+        [
+            "r_pB mean",
+            "r_pB max",
+            "r_pL mean",
+            "r_pL max",
+            "r_RL mean",
+            "r_RL max"
+        ]
+    );
+    let its = &p.admm.iterations;
+    assert!(!its.is_empty());
+    for s in &series {
+        assert_eq!(s.points.len(), its.len(), "{}", s.label);
+    }
+    for (i, it) in its.iter().enumerate() {
+        let r = &it.residuals;
+        let expected = [
+            r.box_position.mean,
+            r.box_position.max,
+            r.joint_position.mean,
+            r.joint_position.max,
+            r.joint_rotation.mean,
+            r.joint_rotation.max,
+        ];
+        for (s, want) in series.iter().zip(expected) {
+            assert_eq!(s.points[i], (it.iteration as f64, want), "{}", s.label);
+        }
+    }
+}
+
+#[test]
+fn force_series_are_the_plans_force_norms() {
+    let p = fixture();
+    let series = force_series(&p);
+    let listed: usize = p.steps.iter().map(|s| s.forces.len()).sum();
+    let plotted: usize = series.iter().map(|s| s.points.len()).sum();
+    assert_eq!(plotted, listed);
+    // The throwing plan holds the box twice (before and after the throw): two
+    // runs of one contact.
+    assert!(series.len() >= 2);
+    for s in &series {
+        for &(t, n) in &s.points {
+            let step = p.steps.iter().find(|st| st.time == t).expect("a knot time");
+            let f = step
+                .forces
+                .iter()
+                .find(|f| format!("box {} face {} unit {}", f.box_index, f.face, f.unit) == s.label)
+                .expect("the contact at that knot");
+            let norm = f.force.iter().map(|x| x * x).sum::<f64>().sqrt();
+            assert_eq!(n, norm);
+        }
+    }
+}
+
+#[test]
+fn renderings_decode_at_their_size_and_are_not_blank() {
+    let p = fixture();
+    let dir = temp_dir("renderings");
+    let files = limms::output::write_renderings(&dir, &p).unwrap();
+    let names: Vec<String> = files
+        .iter()
+        .map(|f| f.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "viewer.html",
+            "convergence.png",
+            "convergence.svg",
+            "forces.png"
+        ]
+    );
+    for (name, size) in [
+        ("convergence.png", CONVERGENCE_SIZE),
+        ("forces.png", FORCES_SIZE),
+    ] {
+        let (w, h, luma) = decode_png(&dir.join(name));
+        assert_eq!((w, h), size, "{name}");
+        // White background with axes, text and coloured lines.
+        assert!(std_dev(&luma) > 10.0, "{name} looks blank");
+        let dark = luma.iter().filter(|&&y| y < 128.0).count();
+        assert!(dark > 2000, "{name}: only {dark} dark pixels (no text?)");
+    }
+    let svg = std::fs::read_to_string(dir.join("convergence.svg")).unwrap();
+    assert!(svg.contains("<svg"), "not an SVG");
+    assert!(svg.contains("r_pB mean") && svg.contains("ADMM iteration"));
+    // No temporary files left behind by the atomic writes.
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().contains(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn viewer_is_one_offline_page_with_the_plan() {
+    let p = fixture();
+    let html = limms::output::viewer::viewer_html(&p).unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    // Everything inline: no external script or style sheet, and the page's
+    // own parts (all but the three.js library) request nothing.
+    assert!(!html.contains("<script src") && !html.contains("<link"));
+    let lib_start = html.find("id=\"three-src\">").expect("three.js element");
+    let lib_end = lib_start + html[lib_start..].find("</script>").unwrap();
+    let own = format!("{}{}", &html[..lib_start], &html[lib_end..]);
+    for needle in [
+        "fetch(",
+        "XMLHttpRequest",
+        "http://",
+        "https://",
+        "import(\"",
+        "src=",
+    ] {
+        assert!(!own.contains(needle), "viewer.html contains {needle}");
+    }
+    assert!(html.contains("window.limmsViewer"));
+    assert!(html.contains("\"name\":\"throwing\""));
+    // Exactly the three script elements of the template.
+    assert_eq!(html.matches("<script").count(), 3);
+    assert_eq!(html.matches("</script>").count(), 3);
+}
+
+fn limms(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_limms"))
+        .args(args)
+        .output()
+        .expect("runs limms");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn render_command_rebuilds_the_outputs() {
+    let dir = temp_dir("render-cli");
+    let (code, stdout, stderr) = limms(&["render", FIXTURE, "--out", dir.to_str().unwrap()]);
+    assert_eq!(code, 0, "{stderr}");
+    for name in [
+        "viewer.html",
+        "convergence.png",
+        "convergence.svg",
+        "forces.png",
+    ] {
+        assert!(dir.join(name).is_file(), "{name} missing");
+        assert!(stdout.contains(name), "{stdout}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn render_command_rejects_bad_input_with_the_file_name() {
+    let dir = temp_dir("render-bad");
+    let missing = dir.join("missing.json");
+    let (code, _, stderr) = limms(&["render", missing.to_str().unwrap()]);
+    assert_eq!(code, 6, "{stderr}");
+    assert!(stderr.contains("missing.json"), "{stderr}");
+
+    let garbage = dir.join("garbage.json");
+    std::fs::write(&garbage, "{ not json").unwrap();
+    let (code, _, stderr) = limms(&["render", garbage.to_str().unwrap()]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("garbage.json"), "{stderr}");
+
+    // Valid JSON, wrong shape: a unit with 3 frames instead of 8.
+    let mut p = fixture();
+    p.steps[2].units[0].frames.truncate(3);
+    let broken = dir.join("broken.json");
+    limms::output::write_plan(&broken, &p).unwrap();
+    let (code, _, stderr) = limms(&["render", broken.to_str().unwrap()]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(
+        stderr.contains("broken.json") && stderr.contains("not a well-formed plan"),
+        "{stderr}"
+    );
+    assert!(!Path::new(&dir.join("viewer.html")).exists());
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
