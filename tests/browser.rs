@@ -10,8 +10,10 @@
 
 mod common;
 
+use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
 
 use common::{decode_png, fixture, std_dev, temp_dir};
 use limms::output::plan::Plan;
@@ -35,10 +37,14 @@ fn chromium() -> PathBuf {
     );
 }
 
+/// How long one Chromium run may take before the test fails.
+const CHROMIUM_TIMEOUT: Duration = Duration::from_secs(120);
+
 /// Runs headless Chromium on `url` with `mode` (`--dump-dom` or
-/// `--screenshot=…`); returns stdout.
+/// `--screenshot=…`); returns stdout. Fails after [`CHROMIUM_TIMEOUT`].
 fn run_chromium(url: &str, mode: &str, profile: &Path) -> String {
-    let out = Command::new(chromium())
+    let browser = chromium();
+    let mut child = Command::new(&browser)
         .args([
             "--headless",
             "--no-sandbox",
@@ -57,15 +63,40 @@ fn run_chromium(url: &str, mode: &str, profile: &Path) -> String {
         .arg(format!("--user-data-dir={}", profile.display()))
         .arg(mode)
         .arg(url)
-        .output()
-        .unwrap_or_else(|e| panic!("cannot start {}: {e}", chromium().display()));
-    assert!(
-        out.status.success(),
-        "chromium failed ({}): {}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("cannot start {}: {e}", browser.display()));
+    let mut stdout = child.stdout.take().expect("piped stdout");
+    let mut stderr = child.stderr.take().expect("piped stderr");
+    let out = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = stdout.read_to_string(&mut s);
+        s
+    });
+    let err = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = stderr.read_to_string(&mut s);
+        s
+    });
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("waits for chromium") {
+            break status;
+        }
+        if start.elapsed() > CHROMIUM_TIMEOUT {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("chromium did not finish within {CHROMIUM_TIMEOUT:?} on {url}");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    let (out, err) = (
+        out.join().unwrap_or_default(),
+        err.join().unwrap_or_default(),
     );
-    String::from_utf8_lossy(&out.stdout).into_owned()
+    assert!(status.success(), "chromium failed ({status}): {err}");
+    out
 }
 
 /// Writes viewer.html of the fixture into a fresh directory.
