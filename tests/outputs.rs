@@ -209,3 +209,50 @@ fn render_command_rejects_bad_input_with_the_file_name() {
     assert!(!stderr.contains("panicked"), "{stderr}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn plan_command_writes_the_renderings_and_a_json_log() {
+    let dir = temp_dir("plan-json-log");
+    // One ADMM iteration (5 s MIP, as the e2e test): the plan may fail the
+    // checker (exit 1), but every file is written and the log is complete.
+    let (code, stdout, stderr) = limms(&[
+        "plan",
+        "throwing",
+        "--iterations",
+        "1",
+        "--time-limit",
+        "5",
+        "--json-log",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(code == 0 || code == 1, "exit {code}: {stderr}");
+    for name in [
+        "plan.json",
+        "viewer.html",
+        "convergence.png",
+        "convergence.svg",
+        "forces.png",
+    ] {
+        assert!(dir.join(name).is_file(), "{name} missing");
+    }
+    let lines: Vec<serde_json::Value> = stdout
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap_or_else(|e| panic!("not JSON ({e}): {l}")))
+        .collect();
+    let events: Vec<&str> = lines.iter().map(|l| l["event"].as_str().unwrap()).collect();
+    assert_eq!(events, ["iteration", "done"], "{stdout}");
+    let p = limms::output::read_plan(&dir.join("plan.json")).unwrap();
+    let it: limms::admm::IterationReport = serde_json::from_value(lines[0].clone()).unwrap();
+    assert_eq!(it, p.admm.iterations[0]);
+    assert_eq!(lines[1]["check_passed"], p.check.passed);
+    assert!(lines[1]["elapsed_seconds"].as_f64().unwrap() > 0.0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn quiet_and_json_log_exclude_each_other() {
+    let (code, _, stderr) = limms(&["plan", "throwing", "--quiet", "--json-log"]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("--json-log"), "{stderr}");
+}

@@ -8,6 +8,7 @@ use limms::check::check_plan;
 use limms::formulation::BoxMode;
 use limms::model::{corner_offsets, Polytope};
 use limms::planner::{plan, PlanSettings};
+use limms::progress::Progress;
 use limms::scenario::Scenario;
 
 #[test]
@@ -17,7 +18,19 @@ fn throwing_releases_the_box_in_flight_into_the_goal_beyond_reach() {
     // Bounded work for the test suite; `limms plan throwing` uses the defaults.
     settings.admm.iterations = 15;
     settings.admm.mip.time_limit = 5.0;
-    let p = plan(&s, &settings, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let mut events = Vec::new();
+    let p = plan(&s, &settings, &AtomicBool::new(false), &mut |e| {
+        events.push(match e {
+            Progress::Stage { iteration, stage } => format!("{iteration} {stage:?}"),
+            Progress::Iteration(r) => format!("{} done", r.iteration),
+        })
+    })
+    .unwrap();
+    // The progress hook sees every step of every iteration, in order.
+    let expected: Vec<String> = (0..p.admm.iterations.len())
+        .flat_map(|i| ["Mip", "Nlp", "done", "Iterate"].map(|s| format!("{i} {s}")))
+        .collect();
+    assert_eq!(events, expected);
 
     // Verified: the plan's own report and a fresh run of the checker agree.
     assert!(
