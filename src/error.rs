@@ -3,6 +3,61 @@
 
 use std::path::PathBuf;
 
+/// A 1-based line and column in a source text (columns count characters).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Position {
+    /// Line, from 1.
+    pub line: usize,
+    /// Column, from 1, in characters.
+    pub column: usize,
+}
+
+impl Position {
+    /// The position of byte `offset` in `text` (clamped to the text, and to a
+    /// character boundary at or before it).
+    pub fn of_offset(text: &str, offset: usize) -> Position {
+        let mut end = offset.min(text.len());
+        while !text.is_char_boundary(end) {
+            end -= 1;
+        }
+        let before = &text[..end];
+        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+        Position {
+            line: before.matches('\n').count() + 1,
+            column: before[line_start..].chars().count() + 1,
+        }
+    }
+}
+
+/// Where an input error is: the file (or built-in scenario name, or
+/// `command line`) and, when known, the line and column in it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Origin {
+    /// File name or built-in scenario name.
+    pub name: String,
+    /// Line and column, when the error could be located in the text.
+    pub position: Option<Position>,
+}
+
+impl Origin {
+    /// An origin without a position.
+    pub fn new(name: impl Into<String>) -> Origin {
+        Origin {
+            name: name.into(),
+            position: None,
+        }
+    }
+}
+
+impl std::fmt::Display for Origin {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.position {
+            Some(p) => write!(f, "{}:{}:{}", self.name, p.line, p.column),
+            None => write!(f, "{}", self.name),
+        }
+    }
+}
+
 /// A scenario value that is outside its valid range.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InvalidField {
@@ -51,18 +106,21 @@ pub enum Error {
         source: std::io::Error,
     },
     /// The scenario TOML could not be parsed (syntax, unknown field, wrong type).
-    #[error("{origin}: {message}")]
+    #[error("{origin}: {}{message}", field.as_ref().map(|f| format!("field `{f}`: ")).unwrap_or_default())]
     Parse {
-        /// File name or built-in scenario name.
-        origin: String,
-        /// Parser message, including line and column.
+        /// File, line and column.
+        origin: Origin,
+        /// Dotted path of the field the error is in, when the text is valid
+        /// TOML and the error could be placed in it.
+        field: Option<String>,
+        /// Parser message (one line).
         message: String,
     },
     /// The scenario parsed but a value is out of range.
     #[error("{origin}: {field}")]
     Invalid {
-        /// File name or built-in scenario name.
-        origin: String,
+        /// File, line and column of the field.
+        origin: Origin,
         /// The offending field.
         field: InvalidField,
     },
@@ -96,7 +154,7 @@ impl Error {
         expected: impl Into<String>,
     ) -> Self {
         Error::Invalid {
-            origin: origin.to_string(),
+            origin: Origin::new(origin),
             field: InvalidField {
                 field: field.into(),
                 value: value.to_string(),

@@ -2,8 +2,8 @@
 //! plan can satisfy and say why, with numbers.
 
 use crate::error::{Error, Infeasibility};
-use crate::model::World;
-use crate::scenario::Scenario;
+use crate::model::{chain_length, World};
+use crate::scenario::{GoalMode, RegionKind, Scenario};
 use crate::Result;
 
 /// Fails with an [`Error::Infeasible`] when a scenario is certainly infeasible.
@@ -28,6 +28,164 @@ pub fn precheck(s: &Scenario) -> Result<()> {
                     units.min(crate::model::BOX_FACES), fmax
                 ),
             }));
+        }
+    }
+    goal_fit(s, &world)?;
+    goal_reach(s, &world)?;
+    Ok(())
+}
+
+/// Axis-aligned bounds of a polytope: a superset of it, so a distance or an
+/// overlap computed on bounds errs on the side of feasibility.
+type Aabb = ([f64; 3], [f64; 3]);
+
+/// Extent of the overlap of two boxes along each axis (negative when apart).
+fn overlap(a: &Aabb, b: &Aabb) -> [f64; 3] {
+    std::array::from_fn(|k| a.1[k].min(b.1[k]) - a.0[k].max(b.0[k]))
+}
+
+/// A required goal must hold the whole box inside one environment region at
+/// the final knot (and, for `mode = "stable"`, resting on that region's
+/// floor). Tested on bounding boxes, which only over-estimate the room.
+pub fn goal_fit(s: &Scenario, world: &World) -> Result<()> {
+    for (i, b) in s.boxes.iter().enumerate() {
+        if !b.goal.required {
+            continue;
+        }
+        let goal = world.goals[i].bounds();
+        let stable = b.goal.mode == GoalMode::Stable;
+        let mut best: Option<(f64, String)> = None;
+        let fits = s.regions.iter().zip(&world.regions).zip(&world.floors).any(
+            |((reg, p), floor)| {
+                let room = overlap(&goal, &p.bounds());
+                let mut short = (0..3)
+                    .map(|k| b.size[k] - room[k])
+                    .fold(f64::NEG_INFINITY, f64::max);
+                let mut why = format!(
+                    "goal ∩ region `{}` spans {:.3} × {:.3} × {:.3} m",
+                    reg.name, room[0], room[1], room[2]
+                );
+                if stable {
+                    match (reg.kind, floor) {
+                        (RegionKind::Ground, Some(z)) => {
+                            // The resting box occupies [z, z + h] vertically.
+                            let below = goal.0[2] - z;
+                            let above = z + b.size[2] - goal.1[2];
+                            short = short.max(below).max(above);
+                            why.push_str(&format!(
+                                ", and a box resting on its floor (z = {z:.3}) spans z ∈ [{z:.3}, {:.3}] against the goal's [{:.3}, {:.3}]",
+                                z + b.size[2],
+                                goal.0[2],
+                                goal.1[2]
+                            ));
+                        }
+                        _ => short = f64::INFINITY,
+                    }
+                }
+                if short > 1e-9 && best.as_ref().is_none_or(|(v, _)| short < *v) {
+                    best = Some((short, why));
+                }
+                short <= 1e-9
+            },
+        );
+        if !fits {
+            let why = best.map(|(_, w)| w).unwrap_or_default();
+            return Err(Error::Infeasible(Infeasibility {
+                family: "goal region vs box size".into(),
+                detail: format!(
+                    "box `{}` ({:.3} × {:.3} × {:.3} m) must end {}inside its goal and one region, but no region leaves room: closest: {why}",
+                    b.name,
+                    b.size[0],
+                    b.size[1],
+                    b.size[2],
+                    if stable { "resting on a ground floor " } else { "" }
+                ),
+            }));
+        }
+    }
+    Ok(())
+}
+
+/// How far a box can get from a support: a chain of every unit, plus the
+/// boxes it may push through, then one free flight.
+struct Reach {
+    /// Chain of all units plus every box's diagonal, m.
+    held: f64,
+    /// Horizontal flight: launch speed ≤ point_speed for the whole horizon, m.
+    flight_horizontal: f64,
+    /// Climb of a flight: v² / 2g, m.
+    flight_up: f64,
+}
+
+/// Horizontal distance between two boxes, and how far `goal` starts above `s`.
+fn separation(goal: &Aabb, s: &Aabb) -> (f64, f64) {
+    let gap = |k: usize| (goal.0[k] - s.1[k]).max(s.0[k] - goal.1[k]).max(0.0);
+    (
+        (gap(0).powi(2) + gap(1).powi(2)).sqrt(),
+        (goal.0[2] - s.1[2]).max(0.0),
+    )
+}
+
+/// A required goal must be within reach of something a unit can stand on or
+/// latch to: a wall or ground anchor, the floor of a ground region, or the
+/// start region. Any box position is within `held` of such a support while
+/// a unit touches the box (units latch to anchors, stand on floors, start in
+/// the start region and chain to each other); free, a box launched at no more
+/// than the point speed travels at most v·(total time) sideways and v²/2g up
+/// before it lands on a floor, itself a support. Distances use bounding
+/// boxes, which only under-estimate them.
+pub fn goal_reach(s: &Scenario, world: &World) -> Result<()> {
+    let v = s.limits.point_speed;
+    let total: f64 = s.step_durations().iter().sum();
+    let diagonals: f64 = s
+        .boxes
+        .iter()
+        .map(|b| (b.size[0].powi(2) + b.size[1].powi(2) + b.size[2].powi(2)).sqrt())
+        .sum();
+    let units = s.units.count;
+    let chain = chain_length(&s.robot);
+    let reach = Reach {
+        held: units as f64 * chain + diagonals,
+        flight_horizontal: v * total,
+        flight_up: v * v / (2.0 * s.limits.gravity),
+    };
+    let mut supports: Vec<(String, Aabb)> = s
+        .anchors
+        .iter()
+        .map(|a| (format!("anchor `{}`", a.name), (a.position, a.position)))
+        .collect();
+    for ((reg, p), floor) in s.regions.iter().zip(&world.regions).zip(&world.floors) {
+        if let (RegionKind::Ground, Some(z)) = (reg.kind, floor) {
+            let (lo, hi) = p.bounds();
+            supports.push((
+                format!("the floor of region `{}`", reg.name),
+                ([lo[0], lo[1], *z], [hi[0], hi[1], *z]),
+            ));
+        }
+    }
+    supports.push(("the start region".into(), world.start_region.bounds()));
+    for (i, b) in s.boxes.iter().enumerate() {
+        if !b.goal.required {
+            continue;
+        }
+        let goal = world.goals[i].bounds();
+        let excess = |(h, up): (f64, f64)| {
+            (h - reach.held - reach.flight_horizontal).max(up - reach.held - reach.flight_up)
+        };
+        let nearest = supports
+            .iter()
+            .map(|(name, aabb)| (name, separation(&goal, aabb)))
+            .min_by(|a, b| excess(a.1).total_cmp(&excess(b.1)));
+        if let Some((name, (h, up))) = nearest {
+            if excess((h, up)) > 1e-9 {
+                return Err(Error::Infeasible(Infeasibility {
+                    family: "goal reach".into(),
+                    detail: format!(
+                        "the goal of box `{}` lies {h:.3} m sideways and {up:.3} m above the nearest support ({name}), but {units} unit(s) of {chain:.3} m plus {diagonals:.3} m of box diagonals reach {:.3} m, and a throw at ≤ {v} m/s (point_speed) adds at most {:.3} m sideways ({v} m/s × {total:.3} s) and {:.3} m up (v²/2g)",
+                        b.name, reach.held, reach.flight_horizontal, reach.flight_up
+                    ),
+                }));
+            }
         }
     }
     Ok(())

@@ -32,8 +32,8 @@ fn every_builtin_scenario_parses_and_validates() {
 #[test]
 fn malformed_toml_names_the_line() {
     let msg = error_of("name = \"x\"\nhorizon = [1,\n");
-    assert!(msg.starts_with("test.toml:"), "{msg}");
-    assert!(msg.contains("line"), "{msg}");
+    assert!(msg.starts_with("test.toml:3:1: "), "{msg}");
+    assert!(msg.contains("expected `]`"), "{msg}");
 }
 
 #[test]
@@ -128,4 +128,176 @@ fn unknown_scenario_name_lists_builtins() {
     let e = Scenario::load("no-such-scenario").unwrap_err();
     assert!(matches!(e, Error::Invalid { .. }));
     assert!(e.to_string().contains("throwing"), "{e}");
+}
+
+/// Line and column (1-based) of the first occurrence of `needle` in `text`.
+fn line_col(text: &str, needle: &str) -> (usize, usize) {
+    let at = text.find(needle).expect("needle in text");
+    let before = &text[..at];
+    let line = before.matches('\n').count() + 1;
+    let col = before[before.rfind('\n').map_or(0, |i| i + 1)..]
+        .chars()
+        .count()
+        + 1;
+    (line, col)
+}
+
+#[test]
+fn validation_errors_give_line_and_column_of_the_field() {
+    let text = throwing().replace("mass = 0.5", "mass = -0.5");
+    let (line, col) = line_col(&text, "-0.5");
+    let msg = error_of(&text);
+    assert!(
+        msg.starts_with(&format!(
+            "test.toml:{line}:{col}: field `boxes[0].mass` = -0.5"
+        )),
+        "{msg}"
+    );
+}
+
+#[test]
+fn list_elements_are_located() {
+    let text = throwing().replace("dt = [1.0, 0.5, 0.5, 0.1,", "dt = [1.0, 0.5, 0.5, -0.1,");
+    let (line, col) = line_col(&text, "-0.1");
+    let msg = error_of(&text);
+    assert!(
+        msg.starts_with(&format!("test.toml:{line}:{col}: field `dt[3]`")),
+        "{msg}"
+    );
+}
+
+#[test]
+fn syntax_error_gives_line_and_column() {
+    let msg = error_of("name = \"x\"\nhorizon = = 3\n");
+    assert!(msg.starts_with("test.toml:2:11: "), "{msg}");
+}
+
+#[test]
+fn wrong_type_names_line_column_and_field() {
+    let text = throwing().replace("horizon = 14", "horizon = \"fourteen\"");
+    let (line, col) = line_col(&text, "\"fourteen\"");
+    let msg = error_of(&text);
+    assert!(
+        msg.starts_with(&format!(
+            "test.toml:{line}:{col}: field `horizon`: invalid type"
+        )),
+        "{msg}"
+    );
+}
+
+#[test]
+fn unknown_field_names_its_line() {
+    let text = throwing().replace("mass = 0.5", "mass = 0.5\nmas = 1.0");
+    let (line, _) = line_col(&text, "mas = 1.0");
+    let msg = error_of(&text);
+    assert!(msg.starts_with(&format!("test.toml:{line}:")), "{msg}");
+    assert!(msg.contains("unknown field `mas`"), "{msg}");
+}
+
+#[test]
+fn builtin_scenarios_report_their_name_as_the_file() {
+    let e =
+        Scenario::from_toml(&throwing().replace("count = 1", "count = 0"), "throwing").unwrap_err();
+    let msg = e.to_string();
+    let (line, col) = line_col(&throwing(), "1\n# The unit starts");
+    assert!(
+        msg.starts_with(&format!("throwing:{line}:{col}: field `units.count` = 0")),
+        "{msg}"
+    );
+}
+
+#[test]
+fn collinear_and_interior_vertices_are_rejected() {
+    let collinear = throwing().replace(
+        "min = [0.0, -1.0, 0.0]\nmax = [1.4, 1.0, 2.5]",
+        "vertices = [[0,0,0],[1,0,0],[2,0,0],[3,0,0]]",
+    );
+    let msg = error_of(&collinear);
+    assert!(msg.contains("regions[0].vertices"), "{msg}");
+    assert!(msg.contains("zero volume"), "{msg}");
+    let interior = throwing().replace(
+        "min = [0.0, -1.0, 0.0]\nmax = [1.4, 1.0, 2.5]",
+        "vertices = [[0,-1,0],[1.4,-1,0],[0,1,0],[0,-1,2.5],[0.1,-0.9,0.1]]",
+    );
+    let msg = error_of(&interior);
+    assert!(msg.contains("regions[0].vertices[4]"), "{msg}");
+    assert!(msg.contains("not convex"), "{msg}");
+}
+
+#[test]
+fn infinite_and_huge_numbers_are_rejected() {
+    let text = throwing().replace("start = [0.55, 0.0, 0.15]", "start = [inf, 0.0, 0.15]");
+    assert!(error_of(&text).contains("boxes[0].start"));
+    let text = throwing().replace("mass = 0.5", "mass = 1e300");
+    let msg = error_of(&text);
+    assert!(
+        msg.contains("boxes[0].mass") && msg.contains("≤ 1e9"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn oversized_problems_are_rejected() {
+    let text = throwing().replace("count = 1", "count = 5000");
+    let msg = error_of(&text);
+    assert!(msg.contains("units.count"), "{msg}");
+    assert!(msg.contains("binary MIP columns"), "{msg}");
+    let msg = error_of(&throwing().replace("horizon = 14", "horizon = 100000"));
+    assert!(msg.contains("≤ 1000"), "{msg}");
+}
+
+#[test]
+fn goal_smaller_than_the_box_is_rejected() {
+    let text = throwing().replace("max = [2.6, 0.3, 1.0]", "max = [2.2, 0.3, 1.0]");
+    let msg = error_of(&text);
+    assert!(msg.contains("boxes[0].goal"), "{msg}");
+    assert!(msg.contains("at least as large as the box"), "{msg}");
+}
+
+/// Runs the `limms` binary; returns its exit code and standard error.
+fn run_limms(args: &[&str]) -> (Option<i32>, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_limms"))
+        .args(args)
+        .output()
+        .expect("limms runs");
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn bad_scenario_file_exits_2_with_file_line_column() {
+    let dir = std::env::temp_dir().join(format!("limms-input-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("bad.toml");
+    let text = throwing().replace("mass = 0.5", "mass = 0.0");
+    std::fs::write(&path, &text).unwrap();
+    let (line, col) = line_col(&text, "0.0\nstart");
+    let shown = path.display().to_string();
+    for command in ["plan", "export-mip"] {
+        let mut args = vec![command, shown.as_str()];
+        if command == "export-mip" {
+            args.push("/dev/null");
+        }
+        let (code, err) = run_limms(&args);
+        assert_eq!(code, Some(2), "{command}: {err}");
+        assert!(
+            err.contains(&format!("{shown}:{line}:{col}: field `boxes[0].mass`")),
+            "{err}"
+        );
+    }
+    std::fs::write(&path, "name = \"x\"\nhorizon = [\n").unwrap();
+    let (code, err) = run_limms(&["plan", &shown]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains(&format!("{shown}:3:1: ")), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn unknown_scenario_exits_2() {
+    let (code, err) = run_limms(&["plan", "no-such-scenario"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("no-such-scenario"), "{err}");
+    assert!(err.contains("throwing"), "{err}");
 }

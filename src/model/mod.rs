@@ -5,7 +5,7 @@
 mod polytope;
 
 pub(crate) use polytope::{cross, dot, sub};
-pub use polytope::{Facet, Polytope};
+pub use polytope::{Facet, Polytope, PolytopeError};
 
 use crate::scenario::{JointAxis, Robot, Scenario};
 

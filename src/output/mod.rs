@@ -38,5 +38,16 @@ pub fn read_plan(path: &Path) -> Result<plan::Plan> {
         path: path.to_path_buf(),
         source,
     })?;
-    serde_json::from_str(&text).map_err(|e| Error::Plan(format!("{}: {e}", path.display())))
+    plan_from_json(&text, &path.display().to_string())
+}
+
+/// Parses plan JSON text; `origin` (a file name) starts the error message,
+/// followed by the line and column of the problem.
+pub fn plan_from_json(text: &str, origin: &str) -> Result<plan::Plan> {
+    serde_json::from_str(text).map_err(|e| {
+        let full = e.to_string();
+        let suffix = format!(" at line {} column {}", e.line(), e.column());
+        let message = full.strip_suffix(&suffix).unwrap_or(&full);
+        Error::Plan(format!("{origin}:{}:{}: {message}", e.line(), e.column()))
+    })
 }

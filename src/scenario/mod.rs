@@ -3,13 +3,14 @@
 //! scenarios shipped under `scenarios/`.
 
 mod builtin;
+mod locate;
 mod validate;
 
 pub use builtin::{builtin, builtin_names, BuiltinScenario};
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Origin, Result};
 
 /// A planning problem: environment, anchors, boxes, units, horizon and limits.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -284,11 +285,19 @@ impl Default for ObjectiveWeights {
 impl Scenario {
     /// Parses and validates a scenario from TOML text; `origin` names it in errors.
     pub fn from_toml(text: &str, origin: &str) -> Result<Scenario> {
-        let scenario: Scenario = toml::from_str(text).map_err(|e| Error::Parse {
-            origin: origin.to_string(),
-            message: e.to_string().trim_end().replace('\n', " "),
+        let source = locate::Source::new(text);
+        let scenario: Scenario = toml::from_str(text).map_err(|e| {
+            let offset = e.span().map(|r| r.start);
+            Error::Parse {
+                origin: Origin {
+                    name: origin.to_string(),
+                    position: offset.map(|o| source.position(o)),
+                },
+                field: offset.and_then(|o| source.field_at(o)),
+                message: e.message().trim_end().replace('\n', " "),
+            }
         })?;
-        scenario.validate(origin)?;
+        scenario.validate(origin).map_err(|e| source.place(e))?;
         Ok(scenario)
     }
 
@@ -300,7 +309,7 @@ impl Scenario {
         let path = std::path::Path::new(name_or_path);
         if !path.exists() {
             return Err(Error::Invalid {
-                origin: name_or_path.to_string(),
+                origin: Origin::new(name_or_path),
                 field: crate::error::InvalidField {
                     field: "SCENARIO".into(),
                     value: format!("`{name_or_path}`"),

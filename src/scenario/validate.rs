@@ -2,38 +2,126 @@
 
 use super::{RegionKind, Scenario};
 use crate::error::{Error, Result};
-use crate::model::{corner_offsets, Polytope, LINKS};
+use crate::model::{corner_offsets, Polytope, PolytopeError, BOX_FACES, FRAMES, LINKS};
+
+/// Largest magnitude accepted for any physical quantity (mass, force, speed,
+/// Δt, weights …): beyond it the MIP's big-M products lose all precision.
+pub const MAX_VALUE: f64 = 1e9;
+/// Largest magnitude accepted for a coordinate or length, m.
+pub const MAX_LENGTH: f64 = 1e4;
+/// Largest horizon T accepted.
+pub const MAX_HORIZON: usize = 1000;
+/// Largest number of vertices of one region (the hull is brute force).
+pub const MAX_VERTICES: usize = 64;
+/// Largest number of binary MIP columns a scenario may need.
+pub const MAX_BINARIES: usize = 200_000;
 
 fn positive(origin: &str, field: &str, v: f64) -> Result<()> {
-    if v.is_finite() && v > 0.0 {
+    if v.is_finite() && v > 0.0 && v <= MAX_VALUE {
         Ok(())
     } else {
-        Err(Error::invalid(origin, field, v, "a finite number > 0"))
+        Err(Error::invalid(
+            origin,
+            field,
+            v,
+            format!("a number > 0 and ≤ {MAX_VALUE:e}"),
+        ))
+    }
+}
+
+fn non_negative(origin: &str, field: &str, v: f64) -> Result<()> {
+    if v.is_finite() && (0.0..=MAX_VALUE).contains(&v) {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            origin,
+            field,
+            v,
+            format!("a number ≥ 0 and ≤ {MAX_VALUE:e}"),
+        ))
+    }
+}
+
+fn length(origin: &str, field: &str, v: f64) -> Result<()> {
+    if v.is_finite() && v > 0.0 && v <= MAX_LENGTH {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            origin,
+            field,
+            v,
+            format!("a length > 0 and ≤ {MAX_LENGTH:e} m"),
+        ))
     }
 }
 
 fn finite3(origin: &str, field: &str, v: [f64; 3]) -> Result<()> {
-    if v.iter().all(|x| x.is_finite()) {
+    if v.iter().all(|x| x.is_finite() && x.abs() <= MAX_LENGTH) {
         Ok(())
     } else {
         Err(Error::invalid(
             origin,
             field,
             format!("{v:?}"),
-            "three finite numbers",
+            format!("three finite coordinates with |x| ≤ {MAX_LENGTH:e} m"),
         ))
     }
 }
 
+/// Field of a shape that a polytope error is about.
+fn shape_field(field: &str, e: &PolytopeError) -> String {
+    match e {
+        PolytopeError::EmptyBox(k) => format!("{field}.max[{k}]"),
+        PolytopeError::InteriorVertex(i) => format!("{field}.vertices[{i}]"),
+        PolytopeError::TooFewVertices(_) | PolytopeError::Degenerate => {
+            format!("{field}.vertices")
+        }
+        PolytopeError::NotFinite | PolytopeError::Ambiguous => field.to_string(),
+    }
+}
+
 fn shape(origin: &str, field: &str, s: &super::Shape) -> Result<Polytope> {
+    if let Some(v) = &s.vertices {
+        if v.len() > MAX_VERTICES {
+            return Err(Error::invalid(
+                origin,
+                format!("{field}.vertices"),
+                format!("{} vertices", v.len()),
+                format!("at most {MAX_VERTICES} vertices"),
+            ));
+        }
+        for (i, p) in v.iter().enumerate() {
+            finite3(origin, &format!("{field}.vertices[{i}]"), *p)?;
+        }
+    }
+    for (name, corner) in [("min", s.min), ("max", s.max)] {
+        if let Some(c) = corner {
+            finite3(origin, &format!("{field}.{name}"), c)?;
+        }
+    }
     Polytope::from_shape(s).map_err(|e| {
         Error::invalid(
             origin,
-            field,
+            shape_field(field, &e),
             format!("{s:?}"),
             format!("a convex polytope: {e}"),
         )
     })
+}
+
+/// Binary MIP columns the scenario needs (see `formulation::mip`): per knot,
+/// box modes and regions, unit modes, point regions and ground contacts,
+/// wall and box-anchor connections, and unit-to-unit chains.
+fn binary_count(s: &Scenario) -> usize {
+    let (t, l, b) = (s.horizon, s.units.count, s.boxes.len());
+    let (r, a) = (s.regions.len(), s.anchors.len());
+    let per_knot = b
+        .saturating_mul(4 + r)
+        .saturating_add(l.saturating_mul(7 + FRAMES * r))
+        .saturating_add(l.saturating_mul(2 * a))
+        .saturating_add(l.saturating_mul(b).saturating_mul(4 * BOX_FACES))
+        .saturating_add(l.saturating_mul(l.saturating_sub(1)).saturating_mul(8));
+    t.saturating_mul(per_knot)
 }
 
 fn unique<'a>(origin: &str, field: &str, names: impl Iterator<Item = &'a str>) -> Result<()> {
@@ -61,12 +149,12 @@ fn unique<'a>(origin: &str, field: &str, names: impl Iterator<Item = &'a str>) -
 
 /// Checks every field of `s`; the first problem found is returned.
 pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
-    if s.horizon < 2 {
+    if !(2..=MAX_HORIZON).contains(&s.horizon) {
         return Err(Error::invalid(
             origin,
             "horizon",
             s.horizon,
-            "an integer ≥ 2 (knot 0 is the start)",
+            format!("an integer ≥ 2 (knot 0 is the start) and ≤ {MAX_HORIZON}"),
         ));
     }
     match &s.dt {
@@ -94,14 +182,7 @@ pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
     positive(origin, "limits.ground_speed", l.ground_speed)?;
     positive(origin, "limits.point_speed", l.point_speed)?;
     positive(origin, "limits.gravity", l.gravity)?;
-    if !(l.latch_moment_max.is_finite() && l.latch_moment_max >= 0.0) {
-        return Err(Error::invalid(
-            origin,
-            "limits.latch_moment_max",
-            l.latch_moment_max,
-            "a finite number ≥ 0",
-        ));
-    }
+    non_negative(origin, "limits.latch_moment_max", l.latch_moment_max)?;
     if l.continuity == 0 {
         return Err(Error::invalid(
             origin,
@@ -120,7 +201,7 @@ pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
         ));
     }
     for (i, v) in r.link_lengths.iter().enumerate() {
-        positive(origin, &format!("robot.link_lengths[{i}]"), *v)?;
+        length(origin, &format!("robot.link_lengths[{i}]"), *v)?;
     }
     if r.joint_axes.len() != LINKS - 1 {
         return Err(Error::invalid(
@@ -196,7 +277,7 @@ pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
     unique(origin, "boxes", s.boxes.iter().map(|b| b.name.as_str()))?;
     for (i, b) in s.boxes.iter().enumerate() {
         for k in 0..3 {
-            positive(origin, &format!("boxes[{i}].size[{k}]"), b.size[k])?;
+            length(origin, &format!("boxes[{i}].size[{k}]"), b.size[k])?;
         }
         positive(origin, &format!("boxes[{i}].mass"), b.mass)?;
         finite3(origin, &format!("boxes[{i}].start"), b.start)?;
@@ -256,20 +337,22 @@ pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
         ));
     }
     let o = &s.objective;
-    if !(o.goal_distance.is_finite() && o.goal_distance >= 0.0) {
+    non_negative(origin, "objective.goal_distance", o.goal_distance)?;
+    non_negative(origin, "objective.force_effort", o.force_effort)?;
+    let binaries = binary_count(s);
+    if binaries > MAX_BINARIES {
         return Err(Error::invalid(
             origin,
-            "objective.goal_distance",
-            o.goal_distance,
-            "a finite number ≥ 0",
-        ));
-    }
-    if !(o.force_effort.is_finite() && o.force_effort >= 0.0) {
-        return Err(Error::invalid(
-            origin,
-            "objective.force_effort",
-            o.force_effort,
-            "a finite number ≥ 0",
+            "units.count",
+            format!(
+                "{} (with horizon {}, {} box(es), {} region(s), {} anchor(s): {binaries} binary MIP columns)",
+                s.units.count,
+                s.horizon,
+                s.boxes.len(),
+                s.regions.len(),
+                s.anchors.len()
+            ),
+            format!("a scenario needing at most {MAX_BINARIES} binary MIP columns: fewer units, knots, boxes, regions or anchors"),
         ));
     }
     Ok(())

@@ -1,0 +1,135 @@
+//! Physics pre-checks: each certainly-infeasible scenario is paired with a
+//! twin that differs only in the blocking number and passes, so a check can
+//! neither pass by never firing nor fire on a feasible scenario.
+
+use limms::precheck::precheck;
+use limms::scenario::{builtin, Scenario};
+use limms::Error;
+
+/// One 0.3 m box on a floor x ∈ [0, 3], y ∈ [−1, 1], z ∈ [0, 10], with an air
+/// corridor x ∈ [0, 40], z ∈ [2, 3]; T = 3 knots of 1 s, one unit
+/// (chain 0.986 m), default point speed 4 m/s.
+fn scenario(goal: &str, extra: &str) -> Scenario {
+    let text = format!(
+        r#"
+name = "precheck-fixture"
+horizon = 3
+dt = 1.0
+
+[[regions]]
+name = "floor"
+kind = "ground"
+min = [0.0, -1.0, 0.0]
+max = [3.0, 1.0, 10.0]
+
+[[regions]]
+name = "corridor"
+kind = "air"
+min = [0.0, -1.0, 2.0]
+max = [40.0, 1.0, 3.0]
+
+{extra}
+
+[[boxes]]
+name = "box"
+mass = 0.5
+start = [1.0, 0.0, 0.15]
+
+[boxes.goal]
+{goal}
+
+[units]
+count = 1
+start_region = {{ min = [0.0, -1.0, 0.0], max = [1.0, -0.5, 0.5] }}
+"#
+    );
+    Scenario::from_toml(&text, "precheck-fixture").expect("fixture scenario is valid")
+}
+
+fn infeasible(s: &Scenario) -> (String, String) {
+    match precheck(s) {
+        Err(Error::Infeasible(i)) => (i.family, i.detail),
+        other => panic!("expected infeasible, got {other:?}"),
+    }
+}
+
+/// Reach from the floor (x ≤ 3): 0.986 m chain + 0.520 m box diagonal =
+/// 1.506 m held, plus 4 m/s × 2 s = 8 m of flight: 9.506 m sideways.
+#[test]
+fn goal_beyond_every_support_and_throw_is_infeasible() {
+    let far = scenario("min = [25.0, -0.3, 2.2]\nmax = [25.6, 0.3, 2.8]", "");
+    let (family, detail) = infeasible(&far);
+    assert_eq!(family, "goal reach");
+    assert!(detail.contains("22.000 m sideways"), "{detail}");
+    assert!(detail.contains("the floor of region `floor`"), "{detail}");
+    assert!(detail.contains("reach 1.506 m"), "{detail}");
+    assert!(detail.contains("8.000 m sideways"), "{detail}");
+    // Twin: 9.4 m beyond the floor's edge is within a throw.
+    let near = scenario("min = [12.4, -0.3, 2.2]\nmax = [13.0, 0.3, 2.8]", "");
+    assert!(precheck(&near).is_ok());
+}
+
+/// Height: held 1.506 m plus a throw's climb 4² / (2 · 9.81) = 0.815 m.
+#[test]
+fn goal_too_high_above_the_floor_is_infeasible() {
+    let high = scenario("min = [1.0, -0.3, 8.0]\nmax = [1.6, 0.3, 8.6]", "");
+    let (family, detail) = infeasible(&high);
+    assert_eq!(family, "goal reach");
+    assert!(detail.contains("7.500 m above"), "{detail}");
+    assert!(detail.contains("0.815 m up"), "{detail}");
+    // Twin: 2.2 m above the floor is within held reach plus a throw's climb.
+    let reachable = scenario("min = [1.0, -0.3, 2.2]\nmax = [1.6, 0.3, 2.8]", "");
+    assert!(precheck(&reachable).is_ok());
+}
+
+#[test]
+fn an_anchor_near_the_goal_is_a_support() {
+    // The same high goal with a wall anchor at 8 m on the wall x = 0.
+    let anchor = "[[anchors]]\nname = \"w\"\nposition = [0.0, 0.0, 8.0]\nnormal = [1.0, 0.0, 0.0]\nsurface = \"wall\"";
+    let s = scenario("min = [1.0, -0.3, 8.0]\nmax = [1.6, 0.3, 8.6]", anchor);
+    assert!(precheck(&s).is_ok());
+}
+
+#[test]
+fn the_throwing_goal_beyond_arm_reach_passes() {
+    let b = builtin("throwing").unwrap();
+    let s = Scenario::from_toml(b.toml, b.name).unwrap();
+    assert!(precheck(&s).is_ok());
+}
+
+/// The goal x ∈ [2.75, 3.15] overlaps the floor (x ≤ 3) by 0.25 m < 0.3 m.
+#[test]
+fn goal_overlapping_the_regions_too_little_is_infeasible() {
+    let (family, detail) = infeasible(&scenario(
+        "min = [2.75, -0.3, 0.0]\nmax = [3.15, 0.3, 1.0]",
+        "",
+    ));
+    assert_eq!(family, "goal region vs box size");
+    assert!(detail.contains("0.250 × 0.600 × 1.000 m"), "{detail}");
+    // Twin: an overlap of 0.35 m leaves room for the box.
+    let s = scenario("min = [2.65, -0.3, 0.0]\nmax = [3.05, 0.3, 1.0]", "");
+    assert!(precheck(&s).is_ok());
+}
+
+#[test]
+fn stable_goal_above_every_floor_is_infeasible() {
+    let goal = "min = [1.0, -0.3, 0.5]\nmax = [1.6, 0.3, 1.1]";
+    let (family, detail) = infeasible(&scenario(&format!("{goal}\nmode = \"stable\""), ""));
+    assert_eq!(family, "goal region vs box size");
+    assert!(detail.contains("resting on a ground floor"), "{detail}");
+    assert!(detail.contains("z ∈ [0.000, 0.300]"), "{detail}");
+    // Twin: the same goal with any final mode (the box may be held there).
+    assert!(precheck(&scenario(&format!("{goal}\nmode = \"any\""), "")).is_ok());
+    // Twin: a goal reaching down to the floor.
+    let low = "min = [1.0, -0.3, 0.0]\nmax = [1.6, 0.3, 1.1]\nmode = \"stable\"";
+    assert!(precheck(&scenario(low, "")).is_ok());
+}
+
+#[test]
+fn an_unrequired_goal_is_never_infeasible() {
+    let s = scenario(
+        "min = [25.0, -0.3, 2.2]\nmax = [25.6, 0.3, 2.8]\nrequired = false",
+        "",
+    );
+    assert!(precheck(&s).is_ok());
+}
