@@ -301,3 +301,35 @@ fn unknown_scenario_exits_2() {
     assert!(err.contains("no-such-scenario"), "{err}");
     assert!(err.contains("throwing"), "{err}");
 }
+
+#[test]
+fn malformed_plan_exits_2_with_file_line_column() {
+    let dir = std::env::temp_dir().join(format!("limms-plan-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("plan.json");
+    std::fs::write(
+        &path,
+        "{\n  \"schema_version\": 1,\n  \"complete\": tru\n}\n",
+    )
+    .unwrap();
+    let shown = path.display().to_string();
+    let (code, err) = run_limms(&["check", &shown]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains(&format!("plan: {shown}:4:1: expected ident")),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn certainly_infeasible_scenario_exits_3() {
+    let dir = std::env::temp_dir().join(format!("limms-heavy-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("heavy.toml");
+    std::fs::write(&path, throwing().replace("mass = 0.5", "mass = 50.0")).unwrap();
+    let (code, err) = run_limms(&["plan", &path.display().to_string(), "--quiet"]);
+    assert_eq!(code, Some(3), "{err}");
+    assert!(err.contains("load vs f_max"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

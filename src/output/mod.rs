@@ -48,6 +48,11 @@ pub fn plan_from_json(text: &str, origin: &str) -> Result<plan::Plan> {
         let full = e.to_string();
         let suffix = format!(" at line {} column {}", e.line(), e.column());
         let message = full.strip_suffix(&suffix).unwrap_or(&full);
-        Error::Plan(format!("{origin}:{}:{}: {message}", e.line(), e.column()))
+        // serde_json counts a position just after a newline as column 0.
+        Error::Plan(format!(
+            "{origin}:{}:{}: {message}",
+            e.line(),
+            e.column().max(1)
+        ))
     })
 }

@@ -100,10 +100,15 @@ fn shape(origin: &str, field: &str, s: &super::Shape) -> Result<Polytope> {
         }
     }
     Polytope::from_shape(s).map_err(|e| {
+        let given = match (&s.vertices, s.min, s.max) {
+            (Some(v), None, None) => format!("{v:?}"),
+            (None, Some(lo), Some(hi)) => format!("min {lo:?}, max {hi:?}"),
+            _ => "a shape".to_string(),
+        };
         Error::invalid(
             origin,
             shape_field(field, &e),
-            format!("{s:?}"),
+            given,
             format!("a convex polytope: {e}"),
         )
     })
