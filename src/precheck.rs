@@ -111,9 +111,10 @@ pub fn goal_fit(s: &Scenario, world: &World) -> Result<()> {
 struct Reach {
     /// Chain of all units plus every box's diagonal, m.
     held: f64,
-    /// Horizontal flight: launch speed ≤ point_speed for the whole horizon, m.
+    /// Sideways flight, m: launched at a speed ≤ a·t after t seconds of push
+    /// at a horizontal acceleration ≤ a, it flies T − t more: ≤ a·T²/4.
     flight_horizontal: f64,
-    /// Climb of a flight: v² / 2g, m.
+    /// Climb of a flight, m: v_z²/2g with v_z ≤ (net upward acceleration)·T.
     flight_up: f64,
 }
 
@@ -130,13 +131,15 @@ fn separation(goal: &Aabb, s: &Aabb) -> (f64, f64) {
 /// latch to: a wall or ground anchor, the floor of a ground region, or the
 /// start region. Any box position is within `held` of such a support while
 /// a unit touches the box (units latch to anchors, stand on floors, start in
-/// the start region and chain to each other); free, a box launched at no more
-/// than the point speed travels at most v·(total time) sideways and v²/2g up
-/// before it lands on a floor, itself a support. Distances use bounding
-/// boxes, which only under-estimate them.
+/// the start region and chain to each other). Free, a box flies on from its
+/// launch speed, which only the contact forces (≤ f_max on each of at most
+/// four faces) can have built up since knot 0 — the speed limits bind the
+/// units' knots, not the box's velocity — until it lands on a floor, itself
+/// a support. Distances use bounding boxes, which only under-estimate them.
 pub fn goal_reach(s: &Scenario, world: &World) -> Result<()> {
-    let v = s.limits.point_speed;
     let total: f64 = s.step_durations().iter().sum();
+    let g = s.limits.gravity;
+    let push = s.units.count.min(crate::model::BOX_FACES) as f64 * s.limits.force_max;
     let diagonals: f64 = s
         .boxes
         .iter()
@@ -144,11 +147,7 @@ pub fn goal_reach(s: &Scenario, world: &World) -> Result<()> {
         .sum();
     let units = s.units.count;
     let chain = chain_length(&s.robot);
-    let reach = Reach {
-        held: units as f64 * chain + diagonals,
-        flight_horizontal: v * total,
-        flight_up: v * v / (2.0 * s.limits.gravity),
-    };
+    let held = units as f64 * chain + diagonals;
     let mut supports: Vec<(String, Aabb)> = s
         .anchors
         .iter()
@@ -169,6 +168,13 @@ pub fn goal_reach(s: &Scenario, world: &World) -> Result<()> {
             continue;
         }
         let goal = world.goals[i].bounds();
+        let side = push / b.mass;
+        let lift = (push / b.mass - g).max(0.0);
+        let reach = Reach {
+            held,
+            flight_horizontal: side * total * total / 4.0,
+            flight_up: (lift * total).powi(2) / (2.0 * g),
+        };
         let excess = |(h, up): (f64, f64)| {
             (h - reach.held - reach.flight_horizontal).max(up - reach.held - reach.flight_up)
         };
@@ -181,8 +187,13 @@ pub fn goal_reach(s: &Scenario, world: &World) -> Result<()> {
                 return Err(Error::Infeasible(Infeasibility {
                     family: "goal reach".into(),
                     detail: format!(
-                        "the goal of box `{}` lies {h:.3} m sideways and {up:.3} m above the nearest support ({name}), but {units} unit(s) of {chain:.3} m plus {diagonals:.3} m of box diagonals reach {:.3} m, and a throw at ≤ {v} m/s (point_speed) adds at most {:.3} m sideways ({v} m/s × {total:.3} s) and {:.3} m up (v²/2g)",
-                        b.name, reach.held, reach.flight_horizontal, reach.flight_up
+                        "the goal of box `{}` lies {h:.3} m sideways and {up:.3} m above the nearest support ({name}), but {units} unit(s) of {chain:.3} m plus {diagonals:.3} m of box diagonals reach {:.3} m, and a throw adds at most {:.3} m sideways (a·T²/4, a = {push} N / {} kg, T = {total:.3} s) and {:.3} m up (launch v_z ≤ {:.3} m/s after pushing against gravity, v_z²/2g)",
+                        b.name,
+                        reach.held,
+                        reach.flight_horizontal,
+                        b.mass,
+                        reach.flight_up,
+                        lift * total
                     ),
                 }));
             }

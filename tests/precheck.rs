@@ -6,9 +6,9 @@ use limms::precheck::precheck;
 use limms::scenario::{builtin, Scenario};
 use limms::Error;
 
-/// One 0.3 m box on a floor x ∈ [0, 3], y ∈ [−1, 1], z ∈ [0, 10], with an air
-/// corridor x ∈ [0, 40], z ∈ [2, 3]; T = 3 knots of 1 s, one unit
-/// (chain 0.986 m), default point speed 4 m/s.
+/// One 0.3 m, 0.5 kg box on a floor x ∈ [0, 3], y ∈ [−1, 1], z ∈ [0, 1000],
+/// with an air corridor x ∈ [0, 100], z ∈ [2, 3]; T = 3 knots of 1 s (2 s in
+/// all), one unit (chain 0.986 m), f_max 20 N.
 fn scenario(goal: &str, extra: &str) -> Scenario {
     let text = format!(
         r#"
@@ -20,13 +20,13 @@ dt = 1.0
 name = "floor"
 kind = "ground"
 min = [0.0, -1.0, 0.0]
-max = [3.0, 1.0, 10.0]
+max = [3.0, 1.0, 1000.0]
 
 [[regions]]
 name = "corridor"
 kind = "air"
 min = [0.0, -1.0, 2.0]
-max = [40.0, 1.0, 3.0]
+max = [100.0, 1.0, 3.0]
 
 {extra}
 
@@ -54,39 +54,40 @@ fn infeasible(s: &Scenario) -> (String, String) {
 }
 
 /// Reach from the floor (x ≤ 3): 0.986 m chain + 0.520 m box diagonal =
-/// 1.506 m held, plus 4 m/s × 2 s = 8 m of flight: 9.506 m sideways.
+/// 1.506 m held; a flight adds a·T²/4 = (20 N / 0.5 kg) · 2² / 4 = 40 m.
 #[test]
 fn goal_beyond_every_support_and_throw_is_infeasible() {
-    let far = scenario("min = [25.0, -0.3, 2.2]\nmax = [25.6, 0.3, 2.8]", "");
+    let far = scenario("min = [80.0, -0.3, 2.2]\nmax = [80.6, 0.3, 2.8]", "");
     let (family, detail) = infeasible(&far);
     assert_eq!(family, "goal reach");
-    assert!(detail.contains("22.000 m sideways"), "{detail}");
+    assert!(detail.contains("77.000 m sideways"), "{detail}");
     assert!(detail.contains("the floor of region `floor`"), "{detail}");
     assert!(detail.contains("reach 1.506 m"), "{detail}");
-    assert!(detail.contains("8.000 m sideways"), "{detail}");
-    // Twin: 9.4 m beyond the floor's edge is within a throw.
-    let near = scenario("min = [12.4, -0.3, 2.2]\nmax = [13.0, 0.3, 2.8]", "");
+    assert!(detail.contains("40.000 m sideways"), "{detail}");
+    // Twin: 37 m beyond the floor's edge is within a throw.
+    let near = scenario("min = [40.0, -0.3, 2.2]\nmax = [40.6, 0.3, 2.8]", "");
     assert!(precheck(&near).is_ok());
 }
 
-/// Height: held 1.506 m plus a throw's climb 4² / (2 · 9.81) = 0.815 m.
+/// Height: held 1.506 m plus a throw's climb: launched at ≤ (40 − 9.81) m/s²
+/// · 2 s = 60.380 m/s, v²/2g = 185.818 m.
 #[test]
 fn goal_too_high_above_the_floor_is_infeasible() {
-    let high = scenario("min = [1.0, -0.3, 8.0]\nmax = [1.6, 0.3, 8.6]", "");
+    let high = scenario("min = [1.0, -0.3, 400.0]\nmax = [1.6, 0.3, 400.6]", "");
     let (family, detail) = infeasible(&high);
     assert_eq!(family, "goal reach");
-    assert!(detail.contains("7.500 m above"), "{detail}");
-    assert!(detail.contains("0.815 m up"), "{detail}");
-    // Twin: 2.2 m above the floor is within held reach plus a throw's climb.
-    let reachable = scenario("min = [1.0, -0.3, 2.2]\nmax = [1.6, 0.3, 2.8]", "");
+    assert!(detail.contains("399.500 m above"), "{detail}");
+    assert!(detail.contains("185.818 m up"), "{detail}");
+    // Twin: 150 m above the floor is within held reach plus a throw's climb.
+    let reachable = scenario("min = [1.0, -0.3, 150.0]\nmax = [1.6, 0.3, 150.6]", "");
     assert!(precheck(&reachable).is_ok());
 }
 
 #[test]
 fn an_anchor_near_the_goal_is_a_support() {
-    // The same high goal with a wall anchor at 8 m on the wall x = 0.
-    let anchor = "[[anchors]]\nname = \"w\"\nposition = [0.0, 0.0, 8.0]\nnormal = [1.0, 0.0, 0.0]\nsurface = \"wall\"";
-    let s = scenario("min = [1.0, -0.3, 8.0]\nmax = [1.6, 0.3, 8.6]", anchor);
+    // The same high goal with a wall anchor at 400 m on the wall x = 0.
+    let anchor = "[[anchors]]\nname = \"w\"\nposition = [0.0, 0.0, 400.0]\nnormal = [1.0, 0.0, 0.0]\nsurface = \"wall\"";
+    let s = scenario("min = [1.0, -0.3, 400.0]\nmax = [1.6, 0.3, 400.6]", anchor);
     assert!(precheck(&s).is_ok());
 }
 
@@ -128,7 +129,7 @@ fn stable_goal_above_every_floor_is_infeasible() {
 #[test]
 fn an_unrequired_goal_is_never_infeasible() {
     let s = scenario(
-        "min = [25.0, -0.3, 2.2]\nmax = [25.6, 0.3, 2.8]\nrequired = false",
+        "min = [80.0, -0.3, 2.2]\nmax = [80.6, 0.3, 2.8]\nrequired = false",
         "",
     );
     assert!(precheck(&s).is_ok());
