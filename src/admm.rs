@@ -14,6 +14,7 @@ use crate::formulation::mip::MipFormulation;
 use crate::formulation::nlp::{KnotState, NlpBuilder};
 use crate::formulation::StepModes;
 use crate::model::{World, BOX_FACES, FRAMES, LINKS};
+use crate::progress::{Progress, Stage};
 use crate::scenario::Scenario;
 use crate::solve::{
     CompiledNlp, Expr, MipBackend, MipSettings, NlpBackend, NlpSettings, NlpStatus, Var,
@@ -56,12 +57,13 @@ impl Default for AdmmSettings {
             mip: MipSettings::default(),
             first_mip: MipSettings {
                 time_limit: 120.0,
+                node_limit: None,
                 solution_limit: Some(1),
                 ..MipSettings::default()
             },
             grow_team: true,
             nlp: NlpSettings {
-                time_limit: 2.0,
+                time_limit: 30.0,
                 max_iterations: 200,
                 tolerance: 1e-6,
                 constraint_tolerance: 1e-8,
@@ -540,7 +542,7 @@ pub fn run(
     nlp_backend: &dyn NlpBackend,
     settings: &AdmmSettings,
     stop: &std::sync::atomic::AtomicBool,
-    progress: &mut dyn FnMut(&IterationReport),
+    progress: &mut dyn FnMut(Progress<'_>),
     on_iterate: &mut dyn FnMut(&AdmmOutcome) -> bool,
 ) -> Result<AdmmOutcome> {
     let entries = layout(mip, s);
@@ -587,6 +589,10 @@ pub fn run(
                 x[aux[i].0.index()] = (e.scale * x[e.mip.index()] - c).abs();
             }
         }
+        progress(Progress::Stage {
+            iteration: it,
+            stage: Stage::Mip,
+        });
         // Without a start, first find any solution (long limit, stop at the
         // first), then improve it like every later iteration.
         if start.is_none() {
@@ -620,6 +626,10 @@ pub fn run(
         };
         let modes: Vec<StepModes> = (0..mip.horizon).map(|t| mip.step_modes(&x, t)).collect();
         // NLP step: per knot, in parallel.
+        progress(Progress::Stage {
+            iteration: it,
+            stage: Stage::Nlp,
+        });
         let clock = std::time::Instant::now();
         let guesses: Vec<KnotState> = (0..mip.horizon)
             .map(|t| {
@@ -684,7 +694,7 @@ pub fn run(
             nlp_failures: failures,
             weight,
         };
-        progress(&report);
+        progress(Progress::Iteration(&report));
         history.push(report);
         // Dual update and weight schedule.
         for (i, e) in entries.iter().enumerate() {
@@ -699,6 +709,10 @@ pub fn run(
         let last_x = x.clone();
         start = Some(x);
         // Offer this iterate (e.g. to polish); the caller may end the loop.
+        progress(Progress::Stage {
+            iteration: it,
+            stage: Stage::Iterate,
+        });
         let mut candidate = finish(
             s,
             mip,

@@ -46,7 +46,7 @@ const TOLERANCE: f64 = 1e-8;
 /// Default polish settings: tight tolerances, a per-knot time limit.
 pub fn default_settings() -> NlpSettings {
     NlpSettings {
-        time_limit: 5.0,
+        time_limit: 60.0,
         max_iterations: 300,
         tolerance: 1e-9,
         constraint_tolerance: 1e-10,

@@ -179,6 +179,7 @@ fn settings() -> MipSettings {
         relative_gap: 1e-2,
         threads: 1,
         solution_limit: None,
+        node_limit: None,
         log: false,
     }
 }

@@ -636,7 +636,6 @@ impl Builder<'_> {
                 self.s.boxes[b].size[2] / 2.0,
             ];
             for t in 0..t_n.saturating_sub(1) {
-                if std::env::var_os("LIMMS_NO_MID").is_some() { break; }
                 let dt = self.dt[t];
                 let (p, q, v, arr) = (
                     self.v.box_position[b][t],

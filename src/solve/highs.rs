@@ -38,6 +38,9 @@ impl MipBackend for Highs {
         m.set_option("mip_rel_gap", s.relative_gap);
         m.set_option("threads", s.threads.max(1) as i32);
         m.set_option("random_seed", 0);
+        if let Some(n) = s.node_limit {
+            m.set_option("mip_max_nodes", n.clamp(1, i32::MAX as usize) as i32);
+        }
         if let Some(n) = s.solution_limit {
             m.set_option(
                 "mip_max_improving_sols",

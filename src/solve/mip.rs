@@ -269,8 +269,12 @@ impl std::fmt::Display for MipStatus {
 /// Settings of one MIP solve.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MipSettings {
-    /// Wall-clock limit, s (default 5; the incumbent is used when it is hit).
+    /// Wall-clock limit, s (default 60). A safety net: runs that end on it
+    /// are not reproducible, so the work limit below should end a solve first.
     pub time_limit: f64,
+    /// Branch-and-bound node limit (default 100): the deterministic bound on
+    /// the work of one solve; the incumbent is used when it is hit.
+    pub node_limit: Option<usize>,
     /// Relative optimality gap at which to stop (default 1e-3).
     pub relative_gap: f64,
     /// Solver threads (default 1, for determinism).
@@ -285,7 +289,8 @@ pub struct MipSettings {
 impl Default for MipSettings {
     fn default() -> Self {
         MipSettings {
-            time_limit: 5.0,
+            time_limit: 60.0,
+            node_limit: Some(100),
             relative_gap: 1e-3,
             threads: 1,
             solution_limit: None,
