@@ -16,6 +16,7 @@ use crate::formulation::StepModes;
 use crate::model::{World, BOX_FACES, FRAMES, LINKS};
 use crate::progress::{Progress, Stage};
 use crate::scenario::Scenario;
+use crate::solve::MipStatus;
 use crate::solve::{
     CompiledNlp, Expr, MipBackend, MipSettings, NlpBackend, NlpSettings, NlpStatus, Var,
 };
@@ -34,9 +35,9 @@ pub struct AdmmSettings {
     pub tolerance: f64,
     /// MIP settings of every ADMM MIP solve after the first.
     pub mip: MipSettings,
-    /// MIP settings of the first solve, which has no warm start: a longer
-    /// time limit (default 120 s) and a stop at the first solution (later
-    /// iterations improve on it).
+    /// MIP settings of the first solve, which has no warm start (default:
+    /// 100 nodes, 120 s safety limit). When it ends without a solution it is
+    /// repeated to the first solution found, without a node limit.
     pub first_mip: MipSettings,
     /// Seed the first MIP with a plan of a smaller team (default true): the
     /// MIP is solved with units k.. parked (free and still) for the smallest
@@ -57,8 +58,8 @@ impl Default for AdmmSettings {
             mip: MipSettings::default(),
             first_mip: MipSettings {
                 time_limit: 120.0,
-                node_limit: None,
-                solution_limit: Some(1),
+                node_limit: Some(100),
+                solution_limit: None,
                 ..MipSettings::default()
             },
             grow_team: true,
@@ -474,7 +475,6 @@ fn mip_error(
     sol: &crate::solve::MipSolution,
     it: usize,
 ) -> Error {
-    use crate::solve::MipStatus;
     match sol.status {
         MipStatus::Infeasible | MipStatus::InfeasibleOrUnbounded if it == 0 => {
             Error::Infeasible(crate::error::Infeasibility {
@@ -497,6 +497,15 @@ fn mip_error(
     }
 }
 
+/// `settings` changed to stop at the first solution, with no node limit.
+fn until_first_solution(settings: &MipSettings) -> MipSettings {
+    MipSettings {
+        node_limit: None,
+        solution_limit: Some(1),
+        ..settings.clone()
+    }
+}
+
 /// A start for the first MIP from the smallest team that can do the job:
 /// the MIP with units k.. parked, for k from the smallest team the pre-checks
 /// allow up to one less than the whole team. Returns the first solution (a
@@ -516,7 +525,7 @@ fn seed_from_smaller_team(
         }
         let mut parked = mip.clone();
         parked.park_units(k);
-        let sol = backend.solve(&parked.model, None, settings);
+        let sol = backend.solve(&parked.model, None, &until_first_solution(settings));
         seconds += sol.seconds;
         if std::env::var_os("LIMMS_DEBUG").is_some() {
             eprintln!(
@@ -596,8 +605,13 @@ pub fn run(
         // Without a start, first find any solution (long limit, stop at the
         // first), then improve it like every later iteration.
         if start.is_none() {
-            let first = mip_backend.solve(&mip.model, None, &settings.first_mip);
+            let mut first = mip_backend.solve(&mip.model, None, &settings.first_mip);
             first_seconds += first.seconds;
+            if first.values.is_none() && !matches!(first.status, MipStatus::Infeasible) {
+                first =
+                    mip_backend.solve(&mip.model, None, &until_first_solution(&settings.first_mip));
+                first_seconds += first.seconds;
+            }
             if first.values.is_some() {
                 start = first.values;
             } else {

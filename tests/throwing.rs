@@ -62,7 +62,12 @@ fn throwing_releases_the_box_in_flight_into_the_goal_beyond_reach() {
     // The final approach is a throw: held (manipulated) at some knot, then in
     // free flight — no connection, no force, with a release velocity — for at
     // least one knot before the landing.
-    let landing = last;
+    // The landing: the first knot from which the box stays at rest.
+    let mut landing = last;
+    while landing > 0 && boxes[landing - 1].mode == BoxMode::Stable {
+        landing -= 1;
+    }
+    assert!(landing > 0, "the box never moved");
     let mut k = landing - 1;
     while boxes[k].mode == BoxMode::Free {
         assert!(p.steps[k].forces.is_empty());

@@ -1,0 +1,44 @@
+//! The same scenario and settings give the same plan: every solve ends on a
+//! work limit (MIP nodes, NLP iterations), so two runs — here with 1 and 2
+//! worker threads for the per-knot NLPs — agree in every number but the
+//! timings.
+
+use std::sync::atomic::AtomicBool;
+
+use limms::planner::{plan, PlanSettings};
+use limms::scenario::Scenario;
+
+fn plan_with_threads(threads: usize) -> serde_json::Value {
+    let s = Scenario::load("throwing").unwrap();
+    let settings = PlanSettings::default();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    let p = pool
+        .install(|| plan(&s, &settings, &AtomicBool::new(false), &mut |_| {}))
+        .unwrap();
+    let mut v = serde_json::to_value(&p).unwrap();
+    strip_timings(&mut v);
+    v
+}
+
+/// Removes every field whose name says it is a wall-clock time.
+fn strip_timings(v: &mut serde_json::Value) {
+    match v {
+        serde_json::Value::Object(m) => {
+            m.retain(|k, _| !k.contains("seconds"));
+            m.values_mut().for_each(strip_timings);
+        }
+        serde_json::Value::Array(a) => a.iter_mut().for_each(strip_timings),
+        _ => {}
+    }
+}
+
+#[test]
+fn throwing_plans_identically_with_one_and_two_threads() {
+    let one = plan_with_threads(1);
+    let two = plan_with_threads(2);
+    assert!(one["steps"].as_array().is_some_and(|s| !s.is_empty()));
+    assert_eq!(one, two);
+}
