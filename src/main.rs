@@ -51,9 +51,9 @@ enum Command {
         /// Maximum ADMM iterations.
         #[arg(long, default_value_t = 15)]
         iterations: usize,
-        /// Safety time limit of every MIP solve after the first, seconds (the
-        /// incumbent is used when it is hit; such runs are not reproducible).
-        #[arg(long, default_value_t = 60.0)]
+        /// Safety time limit of every MIP solve, seconds (the incumbent is
+        /// used when it is hit; such runs are not reproducible).
+        #[arg(long, default_value_t = 120.0)]
         time_limit: f64,
         /// Branch-and-bound node limit of every MIP solve after the first:
         /// the deterministic work bound.
@@ -213,6 +213,7 @@ fn run_plan(
     let mut settings = PlanSettings::default();
     settings.admm.iterations = iterations;
     settings.admm.mip.time_limit = time_limit;
+    settings.admm.first_mip.time_limit = time_limit;
     settings.admm.mip.node_limit = Some(mip_nodes.max(1));
     settings.mip_solver = match mip {
         MipArg::Cbc => MipSolverChoice::Cbc,

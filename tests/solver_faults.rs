@@ -1,0 +1,105 @@
+//! Solver faults end in a clean error that carries the solver's status and
+//! the stage, never a panic: an injected failing MIP backend, a MIP that may
+//! not run a single node, and the CLI's exit code for a solver failure.
+
+use std::sync::atomic::AtomicBool;
+
+use limms::admm::{run, AdmmSettings};
+use limms::formulation::mip::MipFormulation;
+use limms::model::World;
+use limms::scenario::Scenario;
+use limms::solve::ripopt::Ripopt;
+use limms::solve::{MipBackend, MipModel, MipSettings, MipSolution, MipStatus};
+use limms::Error;
+
+/// A MIP backend that always fails with a status of its own.
+struct Failing;
+
+impl MipBackend for Failing {
+    fn name(&self) -> &'static str {
+        "failing-stub"
+    }
+    fn solve(&self, _: &MipModel, _: Option<&[f64]>, _: &MipSettings) -> MipSolution {
+        MipSolution {
+            status: MipStatus::Other("injected fault".into()),
+            values: None,
+            objective: f64::NAN,
+            seconds: 0.0,
+        }
+    }
+}
+
+fn admm_with(backend: &dyn MipBackend, settings: &AdmmSettings) -> limms::Result<()> {
+    let s = Scenario::load("throwing").unwrap();
+    let world = World::new(&s);
+    let mut mip = MipFormulation::new(&s, &world);
+    run(
+        &s,
+        &world,
+        &mut mip,
+        backend,
+        &Ripopt,
+        settings,
+        &AtomicBool::new(false),
+        &mut |_| {},
+        &mut |_| false,
+    )
+    .map(|_| ())
+}
+
+#[test]
+fn a_failing_mip_backend_is_reported_with_its_status_and_stage() {
+    match admm_with(&Failing, &AdmmSettings::default()) {
+        Err(Error::Solver {
+            solver,
+            stage,
+            status,
+        }) => {
+            assert_eq!(solver, "failing-stub");
+            assert!(stage.contains("ADMM iteration 0"), "{stage}");
+            assert!(status.contains("injected fault"), "{status}");
+        }
+        other => panic!("expected a solver error, got {:?}", other.err()),
+    }
+}
+
+#[test]
+fn a_mip_without_time_for_a_solution_is_a_solver_error() {
+    let mut settings = AdmmSettings::default();
+    // 10 ms for the first MIP, and for its retry to the first solution.
+    settings.first_mip.time_limit = 0.01;
+    match admm_with(&limms::solve::highs::Highs, &settings) {
+        Err(Error::Solver { solver, status, .. }) => {
+            assert_eq!(solver, "highs");
+            assert!(status.contains("no_solution"), "{status}");
+        }
+        other => panic!("expected a solver error, got {:?}", other.err()),
+    }
+}
+
+#[test]
+fn the_cli_exits_4_on_a_solver_failure() {
+    let dir = std::env::temp_dir().join(format!("limms-fault-{}", std::process::id()));
+    // CBC finds no point in 10 ms: a solver failure, not infeasibility.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_limms"))
+        .args([
+            "plan",
+            "throwing",
+            "--mip",
+            "cbc",
+            "--time-limit",
+            "0.01",
+            "--quiet",
+            "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(4), "{stderr}");
+    assert!(
+        stderr.contains("cbc failed in ADMM iteration 0 MIP"),
+        "{stderr}"
+    );
+    assert!(!dir.join("plan.json").exists());
+}
