@@ -680,9 +680,22 @@ pub fn run(
         let nlp_seconds = clock.elapsed().as_secs_f64();
         nlp_total += nlp_seconds;
         let failures = results.iter().filter(|r| !r.1.converged()).count();
+        let results_status: Vec<String> = results.iter().map(|r| format!("{:?}", r.1)).collect();
         states = results.into_iter().map(|r| r.0).collect();
         for (i, e) in entries.iter().enumerate() {
             nlp_scaled[i] = e.scale * nlp_value(&states[e.t], e.what, e.k);
+            // A NaN or ∞ would poison the next MIP's consensus rows: stop here
+            // and say where it came from.
+            if !nlp_scaled[i].is_finite() {
+                return Err(Error::Solver {
+                    solver: nlp_backend.name().into(),
+                    stage: format!("ADMM iteration {it} NLP of knot {}", e.t),
+                    status: format!(
+                        "non-finite value in the iterate: {:?}[{}] = {} ({})",
+                        e.what, e.k, nlp_scaled[i], results_status[e.t]
+                    ),
+                });
+            }
         }
         if std::env::var("LIMMS_DEBUG").is_ok() {
             for t in 0..mip.horizon {

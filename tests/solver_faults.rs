@@ -9,7 +9,10 @@ use limms::formulation::mip::MipFormulation;
 use limms::model::World;
 use limms::scenario::Scenario;
 use limms::solve::ripopt::Ripopt;
-use limms::solve::{MipBackend, MipModel, MipSettings, MipSolution, MipStatus};
+use limms::solve::{
+    CompiledNlp, MipBackend, MipModel, MipSettings, MipSolution, MipStatus, NlpBackend,
+    NlpSettings, NlpSolution, NlpStatus,
+};
 use limms::Error;
 
 /// A MIP backend that always fails with a status of its own.
@@ -29,7 +32,33 @@ impl MipBackend for Failing {
     }
 }
 
+/// An NLP backend that reports success with a NaN point.
+struct NanNlp;
+
+impl NlpBackend for NanNlp {
+    fn name(&self) -> &'static str {
+        "nan-stub"
+    }
+    fn solve(&self, problem: &CompiledNlp, _: &NlpSettings) -> NlpSolution {
+        NlpSolution {
+            status: NlpStatus::Optimal,
+            x: vec![f64::NAN; problem.base.len()],
+            objective: f64::NAN,
+            iterations: 1,
+            seconds: 0.0,
+        }
+    }
+}
+
 fn admm_with(backend: &dyn MipBackend, settings: &AdmmSettings) -> limms::Result<()> {
+    admm_with_nlp(backend, &Ripopt, settings)
+}
+
+fn admm_with_nlp(
+    backend: &dyn MipBackend,
+    nlp: &dyn NlpBackend,
+    settings: &AdmmSettings,
+) -> limms::Result<()> {
     let s = Scenario::load("throwing").unwrap();
     let world = World::new(&s);
     let mut mip = MipFormulation::new(&s, &world);
@@ -38,7 +67,7 @@ fn admm_with(backend: &dyn MipBackend, settings: &AdmmSettings) -> limms::Result
         &world,
         &mut mip,
         backend,
-        &Ripopt,
+        nlp,
         settings,
         &AtomicBool::new(false),
         &mut |_| {},
@@ -102,4 +131,41 @@ fn the_cli_exits_4_on_a_solver_failure() {
         "{stderr}"
     );
     assert!(!dir.join("plan.json").exists());
+}
+
+#[test]
+fn a_nan_in_an_nlp_iterate_stops_the_run_with_a_diagnosis() {
+    match admm_with_nlp(
+        &limms::solve::highs::Highs,
+        &NanNlp,
+        &AdmmSettings::default(),
+    ) {
+        Err(Error::Solver {
+            solver,
+            stage,
+            status,
+        }) => {
+            assert_eq!(solver, "nan-stub");
+            assert!(stage.contains("ADMM iteration 0 NLP of knot"), "{stage}");
+            assert!(
+                status.contains("non-finite value in the iterate"),
+                "{status}"
+            );
+        }
+        other => panic!("expected a solver error, got {:?}", other.err()),
+    }
+}
+
+#[test]
+fn one_nlp_iteration_gives_a_plan_that_fails_the_checker_cleanly() {
+    let s = Scenario::load("throwing").unwrap();
+    let mut settings = limms::planner::PlanSettings::default();
+    settings.admm.iterations = 1;
+    settings.admm.nlp.max_iterations = 1;
+    // Whatever polish makes of it, the result is a plan the checker judges
+    // (or a typed error), never a panic.
+    match limms::planner::plan(&s, &settings, &AtomicBool::new(false), &mut |_| {}) {
+        Ok(p) => assert_eq!(p.check.passed, limms::check::check_plan(&p, 1e-6).passed),
+        Err(e) => assert!(!e.to_string().is_empty()),
+    }
 }
