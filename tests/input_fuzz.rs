@@ -453,8 +453,8 @@ fn plan_text() -> impl Strategy<Value = String> {
     prop_oneof![4 => by_value, 1 => by_text]
 }
 
-/// Reads a plan text like `limms check` does, and checks it even when its
-/// embedded scenario is invalid: `None` when the reader rejects it (with a
+/// Reads a plan text like `limms check` does, renders it like `limms
+/// render`, and checks it even when its embedded scenario is invalid: `None` when the reader rejects it (with a
 /// typed, located, one-line error), else whether the checker passes it.
 fn plan_outcome(text: &str) -> Result<Option<bool>, TestCaseError> {
     let plan = match plan_from_json(text, "fuzz.json") {
@@ -470,6 +470,11 @@ fn plan_outcome(text: &str) -> Result<Option<bool>, TestCaseError> {
         one_line(&e)?;
         prop_assert!(matches!(e, Error::Invalid { .. }), "{e:?}");
     }
+    // What `limms render` builds from a plan must not panic either: the
+    // viewer page and the plots (SVG, in memory).
+    let _ = limms::output::viewer::viewer_html(&plan);
+    let _ = limms::output::plots::convergence_svg(&plan, std::path::Path::new("fuzz.svg"));
+    let _ = limms::output::plots::force_series(&plan);
     let report = check_plan(&plan, 1e-6);
     for f in &report.families {
         prop_assert!(
