@@ -33,7 +33,8 @@ pub struct AdmmSettings {
     pub initial_weight: f64,
     /// Stop when the mean box and joint position residuals are below this, m (default 1e-3).
     pub tolerance: f64,
-    /// MIP settings of every ADMM MIP solve after the first.
+    /// MIP settings of every warm-started ADMM MIP solve (all but the
+    /// search for a first solution).
     pub mip: MipSettings,
     /// MIP settings of the first solve, which has no warm start (default:
     /// 100 nodes, 120 s safety limit). When it ends without a solution it is
@@ -607,7 +608,12 @@ pub fn run(
         if start.is_none() {
             let mut first = mip_backend.solve(&mip.model, None, &settings.first_mip);
             first_seconds += first.seconds;
-            if first.values.is_none() && !matches!(first.status, MipStatus::Infeasible) {
+            if first.values.is_none()
+                && !matches!(
+                    first.status,
+                    MipStatus::Infeasible | MipStatus::InfeasibleOrUnbounded
+                )
+            {
                 first =
                     mip_backend.solve(&mip.model, None, &until_first_solution(&settings.first_mip));
                 first_seconds += first.seconds;
