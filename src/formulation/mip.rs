@@ -257,6 +257,37 @@ impl Builder<'_> {
         [hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]]
     }
 
+    /// Rows of δ ⇒ a box of half-size `half` centred at `centre` lies in
+    /// region r: for each facet (n, d) shrunk by `half`, centre(n) − d ≤
+    /// M·(1 − δ). M is the facet's largest value over the workspace corners,
+    /// plus `slack`·‖n‖₁ when the centre may leave the workspace by `slack`
+    /// per axis (a mid-step point).
+    fn inside_region(
+        &mut self,
+        delta: Var,
+        r: usize,
+        half: [f64; 3],
+        slack: f64,
+        centre: impl Fn([f64; 3]) -> Expr,
+    ) {
+        let (lo, hi) = self.world.bounds;
+        for f in self.world.regions[r].shrunk_facets(half) {
+            let corners = (0..8).map(|i| -> [f64; 3] {
+                std::array::from_fn(|k| if (i >> k) & 1 == 1 { hi[k] } else { lo[k] })
+            });
+            let workspace = corners
+                .map(|c| f.normal[0] * c[0] + f.normal[1] * c[1] + f.normal[2] * c[2] - f.offset)
+                .fold(0.0, f64::max);
+            let reach: f64 = f.normal.iter().map(|n| n.abs()).sum::<f64>() * slack;
+            implies_le(
+                &mut self.m,
+                centre(f.normal) - f.offset,
+                delta.into(),
+                workspace + reach,
+            );
+        }
+    }
+
     fn big_m(&self) -> f64 {
         let s = self.span();
         s[0].max(s[1]).max(s[2]) + chain_length(&self.s.robot)
@@ -581,16 +612,6 @@ impl Builder<'_> {
     /// stable boxes and ground contacts at the floor height of their region.
     fn regions(&mut self) {
         let (t_n, l_n, b_n) = (self.horizon, self.units(), self.boxes());
-        let (lo, hi) = self.world.bounds;
-        let corners_of_world: Vec<[f64; 3]> = (0..8)
-            .map(|i| std::array::from_fn(|k| if (i >> k) & 1 == 1 { hi[k] } else { lo[k] }))
-            .collect();
-        let facet_m = |a: [f64; 3], off: f64| {
-            corners_of_world
-                .iter()
-                .map(|c| a[0] * c[0] + a[1] * c[1] + a[2] * c[2] - off)
-                .fold(0.0, f64::max)
-        };
         let zspan = self.span()[2];
         for b in 0..b_n {
             let half = [
@@ -604,15 +625,7 @@ impl Builder<'_> {
                 let p = self.v.box_position[b][t];
                 let stable = self.v.box_mode[b][t][0];
                 for (r, &delta) in regs.iter().enumerate() {
-                    for f in self.world.regions[r].shrunk_facets(half) {
-                        let mm = facet_m(f.normal, f.offset);
-                        implies_le(
-                            &mut self.m,
-                            dot_var(f.normal, p) - f.offset,
-                            delta.into(),
-                            mm,
-                        );
-                    }
+                    self.inside_region(delta, r, half, 0.0, |n| dot_var(n, p));
                     match self.world.floors[r] {
                         Some(z) => {
                             // stable ∧ δ_r ⇒ bottom on the floor z.
@@ -652,17 +665,11 @@ impl Builder<'_> {
                     .map(|_| self.m.binary())
                     .collect();
                 self.m.eq(sum_vars(&regs) - 1.0);
+                let sag = a_max * dt * dt / 8.0;
                 for (r, &delta) in regs.iter().enumerate() {
-                    for f in self.world.regions[r].shrunk_facets(half) {
-                        let e = f.normal[0] * mid[0].clone()
-                            + f.normal[1] * mid[1].clone()
-                            + f.normal[2] * mid[2].clone()
-                            - f.offset;
-                        let sag: f64 =
-                            f.normal.iter().map(|n| n.abs()).sum::<f64>() * a_max * dt * dt / 8.0;
-                        let mm = facet_m(f.normal, f.offset) + sag;
-                        implies_le(&mut self.m, e, delta.into(), mm);
-                    }
+                    self.inside_region(delta, r, half, sag, |n| {
+                        n[0] * mid[0].clone() + n[1] * mid[1].clone() + n[2] * mid[2].clone()
+                    });
                 }
                 self.v.box_mid_region[b].push(regs);
             }
@@ -674,15 +681,7 @@ impl Builder<'_> {
                     self.m.eq(sum_vars(&regs) - 1.0);
                     let p = self.v.point[l][t][j];
                     for (r, &delta) in regs.iter().enumerate() {
-                        for f in self.world.regions[r].facets.clone() {
-                            let mm = facet_m(f.normal, f.offset);
-                            implies_le(
-                                &mut self.m,
-                                dot_var(f.normal, p) - f.offset,
-                                delta.into(),
-                                mm,
-                            );
-                        }
+                        self.inside_region(delta, r, [0.0; 3], 0.0, |n| dot_var(n, p));
                     }
                 }
                 for e in End::BOTH {
