@@ -45,8 +45,44 @@ pub struct AdmmSettings {
     /// k the pre-checks allow, then k + 1, … until one has a solution; that
     /// plan, extra units idle, starts the full MIP.
     pub grow_team: bool,
+    /// When the MIP step may change the modes (default
+    /// [`ModeSearch::WhenStalled`] with 10 %).
+    pub mode_search: ModeSearch,
     /// NLP settings of every per-knot solve.
     pub nlp: NlpSettings,
+}
+
+/// When an ADMM iteration's MIP step may change the binaries (modes,
+/// connections, regions).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ModeSearch {
+    /// Every iteration solves the MIP, as in the paper's Algorithm 1.
+    EveryIteration,
+    /// Iteration 0 solves the MIP. Later iterations hold its binaries and
+    /// solve only the LP that remains (the same consensus objective, about
+    /// 100× cheaper), until an iteration lowers the position residual
+    /// r_pB + r_pL (means) by less than `stall` of its previous value or an
+    /// NLP knot reports local infeasibility: the next iteration then solves
+    /// the MIP again, warm-started, so the modes can follow the NLPs.
+    WhenStalled {
+        /// Smallest relative decrease that counts as progress (0..1).
+        stall: f64,
+    },
+}
+
+impl ModeSearch {
+    /// Whether iteration `it` solves the MIP, given the previous two
+    /// position residuals and whether the last NLP step had an infeasible knot.
+    fn solves_mip(self, it: usize, last: Option<(f64, f64)>, infeasible_knot: bool) -> bool {
+        match self {
+            ModeSearch::EveryIteration => true,
+            ModeSearch::WhenStalled { stall } => {
+                it == 0
+                    || infeasible_knot
+                    || last.is_some_and(|(before, now)| now > (1.0 - stall) * before)
+            }
+        }
+    }
 }
 
 impl Default for AdmmSettings {
@@ -64,6 +100,7 @@ impl Default for AdmmSettings {
                 ..MipSettings::default()
             },
             grow_team: true,
+            mode_search: ModeSearch::WhenStalled { stall: 0.1 },
             nlp: NlpSettings {
                 time_limit: 30.0,
                 max_iterations: 200,
@@ -117,6 +154,10 @@ pub struct IterationReport {
     pub iteration: usize,
     /// Residuals after the NLP step.
     pub residuals: Residuals,
+    /// Whether the MIP step searched the modes (`true`) or held the last
+    /// ones and solved the remaining LP (`false`, see [`ModeSearch`]).
+    #[serde(default = "searched_modes_default")]
+    pub searched_modes: bool,
     /// MIP solver status.
     pub mip_status: String,
     /// MIP objective value.
@@ -129,6 +170,11 @@ pub struct IterationReport {
     pub nlp_failures: usize,
     /// Consensus weight W of this iteration.
     pub weight: f64,
+}
+
+/// Plans written before `searched_modes` existed searched every iteration.
+fn searched_modes_default() -> bool {
+    true
 }
 
 /// Result of the ADMM loop.
@@ -498,6 +544,14 @@ fn mip_error(
     }
 }
 
+/// The last two entries of `v`, oldest first.
+fn last_two(v: &[f64]) -> Option<(f64, f64)> {
+    match v {
+        [.., a, b] => Some((*a, *b)),
+        _ => None,
+    }
+}
+
 /// `settings` changed to stop at the first solution, with no node limit.
 fn until_first_solution(settings: &MipSettings) -> MipSettings {
     MipSettings {
@@ -578,6 +632,8 @@ pub fn run(
     let mut converged = false;
     let mut last_candidate: Option<AdmmOutcome> = None;
     let mut first_seconds = 0.0;
+    let mut position_residuals: Vec<f64> = Vec::new();
+    let mut infeasible_knot = false;
     if settings.grow_team {
         let (seed, seconds) =
             seed_from_smaller_team(s, mip, mip_backend, &settings.first_mip, stop);
@@ -624,12 +680,21 @@ pub fn run(
                 return Err(mip_error(mip, mip_backend, &first, it));
             }
         }
-        let mut sol = mip_backend.solve(&mip.model, start.as_deref(), &settings.mip);
+        let search =
+            settings
+                .mode_search
+                .solves_mip(it, last_two(&position_residuals), infeasible_knot);
+        let mut sol = if search {
+            mip_backend.solve(&mip.model, start.as_deref(), &settings.mip)
+        } else {
+            let held = start.as_deref().expect("iteration 0 always searches");
+            mip_backend.solve(&fixed_modes(&mip.model, held), Some(held), &settings.mip)
+        };
         sol.seconds += std::mem::take(&mut first_seconds);
         // With the modes held the rest is an LP: solve it to optimality so the
         // continuous copies are the best the MIP's modes allow, even when the
         // MIP itself stopped at its time limit.
-        if let Some(x) = sol.values.as_ref() {
+        if let Some(x) = sol.values.as_ref().filter(|_| search) {
             let lp = fixed_modes(&mip.model, x);
             let lp_sol = mip_backend.solve(&lp, Some(x), &settings.mip);
             sol.seconds += lp_sol.seconds;
@@ -686,6 +751,7 @@ pub fn run(
         let nlp_seconds = clock.elapsed().as_secs_f64();
         nlp_total += nlp_seconds;
         let failures = results.iter().filter(|r| !r.1.converged()).count();
+        infeasible_knot = results.iter().any(|r| r.1 == NlpStatus::Infeasible);
         let results_status: Vec<String> = results.iter().map(|r| format!("{:?}", r.1)).collect();
         states = results.into_iter().map(|r| r.0).collect();
         for (i, e) in entries.iter().enumerate() {
@@ -717,9 +783,11 @@ pub fn run(
         }
         let mut res = residuals(&entries, &x, &states);
         res.joint_rotation = rotation_residuals(mip, s, &x, &states);
+        position_residuals.push(res.box_position.mean + res.joint_position.mean);
         let report = IterationReport {
             iteration: it,
             residuals: res,
+            searched_modes: search,
             mip_status: sol.status.to_string(),
             mip_objective: sol.objective,
             mip_seconds: sol.seconds,
@@ -780,4 +848,27 @@ pub fn run(
     let mut out = last_candidate.expect("the loop runs at least once");
     out.converged = converged;
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mode_search_holds_modes_while_the_residual_falls() {
+        let when = ModeSearch::WhenStalled { stall: 0.1 };
+        // Iteration 0 always searches; iteration 1 has one residual only.
+        assert!(when.solves_mip(0, None, false));
+        assert!(!when.solves_mip(1, None, false));
+        // A 50 % drop is progress, a 5 % drop is a stall, a rise is a stall.
+        assert!(!when.solves_mip(2, Some((1.0, 0.5)), false));
+        assert!(when.solves_mip(2, Some((1.0, 0.95)), false));
+        assert!(when.solves_mip(2, Some((1.0, 1.2)), false));
+        // An infeasible knot re-opens the modes whatever the residual.
+        assert!(when.solves_mip(2, Some((1.0, 0.5)), true));
+        // The paper's schedule searches every time.
+        assert!(ModeSearch::EveryIteration.solves_mip(3, Some((1.0, 0.1)), false));
+        assert_eq!(last_two(&[3.0, 2.0, 1.0]), Some((2.0, 1.0)));
+        assert_eq!(last_two(&[1.0]), None);
+    }
 }

@@ -9,6 +9,7 @@ use std::sync::Arc;
 
 use clap::{Parser, Subcommand};
 
+use limms::admm::ModeSearch;
 use limms::output::plan::Plan;
 use limms::planner::{plan, PlanSettings};
 use limms::scenario::{builtin, builtin_names, Scenario};
@@ -48,20 +49,8 @@ enum Command {
         /// Output directory (default: out/<scenario name>).
         #[arg(long)]
         out: Option<PathBuf>,
-        /// Maximum ADMM iterations.
-        #[arg(long, default_value_t = 15)]
-        iterations: usize,
-        /// Safety time limit of every MIP solve, seconds (the incumbent is
-        /// used when it is hit; such runs are not reproducible).
-        #[arg(long, default_value_t = 120.0)]
-        time_limit: f64,
-        /// Branch-and-bound node limit of every MIP solve after the first:
-        /// the deterministic work bound.
-        #[arg(long, default_value_t = 100)]
-        mip_nodes: usize,
-        /// MIP solver.
-        #[arg(long, value_enum, default_value_t = MipArg::Highs)]
-        mip: MipArg,
+        #[command(flatten)]
+        flags: PlanFlags,
         /// Print nothing but errors.
         #[arg(long, conflicts_with = "json_log")]
         quiet: bool,
@@ -98,10 +87,76 @@ enum Command {
     },
 }
 
+/// The solver settings of a planning run (shared by every command that plans).
+#[derive(clap::Args)]
+struct PlanFlags {
+    /// Maximum ADMM iterations.
+    #[arg(long, default_value_t = 15)]
+    iterations: usize,
+    /// Safety time limit of every MIP solve, seconds (the incumbent is
+    /// used when it is hit; such runs are not reproducible).
+    #[arg(long, default_value_t = 120.0)]
+    time_limit: f64,
+    /// Branch-and-bound node limit of every MIP solve after the first:
+    /// the deterministic work bound.
+    #[arg(long, default_value_t = 100)]
+    mip_nodes: usize,
+    /// MIP solver.
+    #[arg(long, value_enum, default_value_t = MipArg::Highs)]
+    mip: MipArg,
+    /// When the MIP searches modes: in iteration 0 and after a stalled
+    /// iteration (the other iterations solve an LP with the modes held),
+    /// or in every iteration as in the paper.
+    #[arg(long, value_enum, default_value_t = ModesArg::WhenStalled)]
+    modes: ModesArg,
+}
+
+impl PlanFlags {
+    /// The planner settings these flags ask for, or the flag that is invalid.
+    fn settings(&self) -> Result<PlanSettings, Error> {
+        if self.iterations == 0 {
+            return Err(Error::invalid(
+                "command line",
+                "--iterations",
+                0,
+                "an integer ≥ 1",
+            ));
+        }
+        if !(self.time_limit.is_finite() && self.time_limit > 0.0) {
+            return Err(Error::invalid(
+                "command line",
+                "--time-limit",
+                self.time_limit,
+                "a number of seconds > 0",
+            ));
+        }
+        let mut settings = PlanSettings::default();
+        settings.admm.iterations = self.iterations;
+        settings.admm.mip.time_limit = self.time_limit;
+        settings.admm.first_mip.time_limit = self.time_limit;
+        settings.admm.mip.node_limit = Some(self.mip_nodes.max(1));
+        settings.admm.mode_search = match self.modes {
+            ModesArg::WhenStalled => settings.admm.mode_search,
+            ModesArg::EveryIteration => ModeSearch::EveryIteration,
+        };
+        settings.mip_solver = match self.mip {
+            MipArg::Cbc => MipSolverChoice::Cbc,
+            MipArg::Highs => MipSolverChoice::Highs,
+        };
+        Ok(settings)
+    }
+}
+
 #[derive(Clone, Copy, clap::ValueEnum)]
 enum MipArg {
     Highs,
     Cbc,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum ModesArg {
+    WhenStalled,
+    EveryIteration,
 }
 
 fn code_of(e: &Error) -> u8 {
@@ -135,10 +190,7 @@ fn main() -> ExitCode {
         Command::Plan {
             scenario,
             out,
-            iterations,
-            time_limit,
-            mip_nodes,
-            mip,
+            flags,
             quiet,
             json_log,
         } => {
@@ -147,9 +199,7 @@ fn main() -> ExitCode {
                 (true, false) => Output::Quiet,
                 (false, false) => Output::Human,
             };
-            run_plan(
-                &scenario, out, iterations, time_limit, mip_nodes, mip, output,
-            )
+            run_plan(&scenario, out, &flags, output)
         }
         Command::Render { plan, out } => run_render(&plan, out),
         Command::ExportMip { scenario, file } => {
@@ -181,43 +231,14 @@ fn main() -> ExitCode {
     }
 }
 
-fn run_plan(
-    name: &str,
-    out: Option<PathBuf>,
-    iterations: usize,
-    time_limit: f64,
-    mip_nodes: usize,
-    mip: MipArg,
-    output: Output,
-) -> ExitCode {
+fn run_plan(name: &str, out: Option<PathBuf>, flags: &PlanFlags, output: Output) -> ExitCode {
     let scenario = match Scenario::load(name) {
         Ok(s) => s,
         Err(e) => return fail(e),
     };
-    if iterations == 0 {
-        return fail(Error::invalid(
-            "command line",
-            "--iterations",
-            0,
-            "an integer ≥ 1",
-        ));
-    }
-    if !(time_limit.is_finite() && time_limit > 0.0) {
-        return fail(Error::invalid(
-            "command line",
-            "--time-limit",
-            time_limit,
-            "a number of seconds > 0",
-        ));
-    }
-    let mut settings = PlanSettings::default();
-    settings.admm.iterations = iterations;
-    settings.admm.mip.time_limit = time_limit;
-    settings.admm.first_mip.time_limit = time_limit;
-    settings.admm.mip.node_limit = Some(mip_nodes.max(1));
-    settings.mip_solver = match mip {
-        MipArg::Cbc => MipSolverChoice::Cbc,
-        MipArg::Highs => MipSolverChoice::Highs,
+    let settings = match flags.settings() {
+        Ok(s) => s,
+        Err(e) => return fail(e),
     };
     let stop = Arc::new(AtomicBool::new(false));
     {

@@ -130,7 +130,7 @@ fn iteration_line(r: &IterationReport, elapsed: f64) -> String {
         String::new()
     };
     format!(
-        "  iter {:>2}  r_pB {:.2e}/{:.2e}  r_pL {:.2e}/{:.2e}  r_RL {:.2e}/{:.2e}  MIP {:>6.2}s ({})  NLP {:>6.2}s  elapsed {:>7.1}s{}",
+        "  iter {:>2}  r_pB {:.2e}/{:.2e}  r_pL {:.2e}/{:.2e}  r_RL {:.2e}/{:.2e}  {} {:>6.2}s ({})  NLP {:>6.2}s  elapsed {:>7.1}s{}",
         r.iteration,
         res.box_position.mean,
         res.box_position.max,
@@ -138,6 +138,8 @@ fn iteration_line(r: &IterationReport, elapsed: f64) -> String {
         res.joint_position.max,
         res.joint_rotation.mean,
         res.joint_rotation.max,
+        // "LP": the modes were held (ModeSearch::WhenStalled).
+        if r.searched_modes { "MIP" } else { "LP " },
         r.mip_seconds,
         r.mip_status,
         r.nlp_seconds,

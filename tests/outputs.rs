@@ -213,15 +213,14 @@ fn render_command_rejects_bad_input_with_the_file_name() {
 #[test]
 fn plan_command_writes_the_renderings_and_a_json_log() {
     let dir = temp_dir("plan-json-log");
-    // One ADMM iteration (5 s MIP, as the e2e test): the plan may fail the
-    // checker (exit 1), but every file is written and the log is complete.
+    // One ADMM iteration on the default work limits (a wall-clock limit
+    // would make the test depend on the machine's load): the plan may fail
+    // the checker (exit 1), but every file is written and the log is complete.
     let (code, stdout, stderr) = limms(&[
         "plan",
         "throwing",
         "--iterations",
         "1",
-        "--time-limit",
-        "5",
         "--json-log",
         "--out",
         dir.to_str().unwrap(),
