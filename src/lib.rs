@@ -11,6 +11,7 @@ extern crate cbc_src;
 
 pub mod admm;
 pub mod check;
+pub mod compare;
 pub mod error;
 pub mod formulation;
 pub mod model;

@@ -9,6 +9,7 @@ use std::sync::Arc;
 
 use clap::{Parser, Subcommand};
 
+use limms::compare::{compare, Variant};
 use limms::output::plan::Plan;
 use limms::planner::{plan, PlanSettings};
 use limms::scenario::{builtin, builtin_names, Scenario};
@@ -48,20 +49,10 @@ enum Command {
         /// Output directory (default: out/<scenario name>).
         #[arg(long)]
         out: Option<PathBuf>,
-        /// Maximum ADMM iterations.
-        #[arg(long, default_value_t = 15)]
-        iterations: usize,
-        /// Safety time limit of every MIP solve, seconds (the incumbent is
-        /// used when it is hit; such runs are not reproducible).
-        #[arg(long, default_value_t = 120.0)]
-        time_limit: f64,
-        /// Branch-and-bound node limit of every MIP solve after the first:
-        /// the deterministic work bound.
-        #[arg(long, default_value_t = 100)]
-        mip_nodes: usize,
-        /// MIP solver.
-        #[arg(long, value_enum, default_value_t = MipArg::Highs)]
-        mip: MipArg,
+        #[command(flatten)]
+        settings: SettingsArgs,
+        #[command(flatten)]
+        rules: RuleArgs,
         /// Print nothing but errors.
         #[arg(long, conflicts_with = "json_log")]
         quiet: bool,
@@ -69,6 +60,21 @@ enum Command {
         /// output: one per ADMM iteration, then a final `done` (docs/outputs.md).
         #[arg(long)]
         json_log: bool,
+    },
+    /// Plan a scenario under several variants of rule flags and print a
+    /// side-by-side table (result, iterations, time, goal distance, modes).
+    Compare {
+        /// Built-in scenario name or path to a TOML file.
+        scenario: String,
+        /// One variant: zero or more `--require RULE` / `--forbid RULE`
+        /// flags in one argument ("" = the scenario as written). Repeat.
+        #[arg(long = "variant", allow_hyphen_values = true, required = true)]
+        variants: Vec<String>,
+        #[command(flatten)]
+        settings: SettingsArgs,
+        /// Also write the comparison as JSON to this file.
+        #[arg(long)]
+        json: Option<PathBuf>,
     },
     /// Rebuild viewer.html and the plots (convergence.png/.svg, forces.png) from a plan.json.
     Render {
@@ -96,6 +102,76 @@ enum Command {
         #[arg(long, default_value_t = 1e-6)]
         tolerance: f64,
     },
+}
+
+/// Solver settings shared by `plan` and `compare`.
+#[derive(clap::Args)]
+struct SettingsArgs {
+    /// Maximum ADMM iterations.
+    #[arg(long, default_value_t = 15)]
+    iterations: usize,
+    /// Safety time limit of every MIP solve, seconds (the incumbent is
+    /// used when it is hit; such runs are not reproducible).
+    #[arg(long, default_value_t = 120.0)]
+    time_limit: f64,
+    /// Branch-and-bound node limit of every MIP solve after the first:
+    /// the deterministic work bound.
+    #[arg(long, default_value_t = 100)]
+    mip_nodes: usize,
+    /// MIP solver.
+    #[arg(long, value_enum, default_value_t = MipArg::Highs)]
+    mip: MipArg,
+}
+
+/// User rules given on the command line (grammar in README.md).
+#[derive(clap::Args)]
+struct RuleArgs {
+    /// Add a `[[require]]` rule, e.g. `unit0=arm@1..4` (repeatable).
+    #[arg(long = "require", allow_hyphen_values = true)]
+    require: Vec<String>,
+    /// Add a `[[forbid]]` rule, e.g. `box-mode=quadruped_body` (repeatable).
+    #[arg(long = "forbid", allow_hyphen_values = true)]
+    forbid: Vec<String>,
+}
+
+impl SettingsArgs {
+    /// The planner settings, or an input error naming the flag.
+    fn plan_settings(&self) -> Result<PlanSettings, Error> {
+        if self.iterations == 0 {
+            return Err(Error::invalid(
+                "command line",
+                "--iterations",
+                0,
+                "an integer ≥ 1",
+            ));
+        }
+        if !(self.time_limit.is_finite() && self.time_limit > 0.0) {
+            return Err(Error::invalid(
+                "command line",
+                "--time-limit",
+                self.time_limit,
+                "a number of seconds > 0",
+            ));
+        }
+        let mut settings = PlanSettings::default();
+        settings.admm.iterations = self.iterations;
+        settings.admm.mip.time_limit = self.time_limit;
+        settings.admm.first_mip.time_limit = self.time_limit;
+        settings.admm.mip.node_limit = Some(self.mip_nodes.max(1));
+        settings.mip_solver = match self.mip {
+            MipArg::Cbc => MipSolverChoice::Cbc,
+            MipArg::Highs => MipSolverChoice::Highs,
+        };
+        Ok(settings)
+    }
+}
+
+/// Sets a flag when Ctrl-C is pressed.
+fn stop_on_ctrl_c() -> Arc<AtomicBool> {
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = stop.clone();
+    let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
+    stop
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -135,10 +211,8 @@ fn main() -> ExitCode {
         Command::Plan {
             scenario,
             out,
-            iterations,
-            time_limit,
-            mip_nodes,
-            mip,
+            settings,
+            rules,
             quiet,
             json_log,
         } => {
@@ -147,10 +221,14 @@ fn main() -> ExitCode {
                 (true, false) => Output::Quiet,
                 (false, false) => Output::Human,
             };
-            run_plan(
-                &scenario, out, iterations, time_limit, mip_nodes, mip, output,
-            )
+            run_plan(&scenario, out, &settings, &rules, output)
         }
+        Command::Compare {
+            scenario,
+            variants,
+            settings,
+            json,
+        } => run_compare(&scenario, &variants, &settings, json.as_deref()),
         Command::Render { plan, out } => run_render(&plan, out),
         Command::ExportMip { scenario, file } => {
             let s = match Scenario::load(&scenario) {
@@ -184,46 +262,22 @@ fn main() -> ExitCode {
 fn run_plan(
     name: &str,
     out: Option<PathBuf>,
-    iterations: usize,
-    time_limit: f64,
-    mip_nodes: usize,
-    mip: MipArg,
+    settings: &SettingsArgs,
+    rules: &RuleArgs,
     output: Output,
 ) -> ExitCode {
-    let scenario = match Scenario::load(name) {
+    let mut scenario = match Scenario::load(name) {
         Ok(s) => s,
         Err(e) => return fail(e),
     };
-    if iterations == 0 {
-        return fail(Error::invalid(
-            "command line",
-            "--iterations",
-            0,
-            "an integer ≥ 1",
-        ));
+    if let Err(e) = scenario.add_flag_rules(&rules.require, &rules.forbid) {
+        return fail(e);
     }
-    if !(time_limit.is_finite() && time_limit > 0.0) {
-        return fail(Error::invalid(
-            "command line",
-            "--time-limit",
-            time_limit,
-            "a number of seconds > 0",
-        ));
-    }
-    let mut settings = PlanSettings::default();
-    settings.admm.iterations = iterations;
-    settings.admm.mip.time_limit = time_limit;
-    settings.admm.first_mip.time_limit = time_limit;
-    settings.admm.mip.node_limit = Some(mip_nodes.max(1));
-    settings.mip_solver = match mip {
-        MipArg::Cbc => MipSolverChoice::Cbc,
-        MipArg::Highs => MipSolverChoice::Highs,
+    let settings = match settings.plan_settings() {
+        Ok(s) => s,
+        Err(e) => return fail(e),
     };
-    let stop = Arc::new(AtomicBool::new(false));
-    {
-        let stop = stop.clone();
-        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::SeqCst));
-    }
+    let stop = stop_on_ctrl_c();
     let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&scenario.name));
     let mut reporter = Reporter::new(output);
     reporter.line(&format!(
@@ -281,6 +335,58 @@ fn run_plan(
     ExitCode::SUCCESS
 }
 
+fn run_compare(
+    name: &str,
+    variants: &[String],
+    settings: &SettingsArgs,
+    json: Option<&Path>,
+) -> ExitCode {
+    let scenario = match Scenario::load(name) {
+        Ok(s) => s,
+        Err(e) => return fail(e),
+    };
+    let parsed: Result<Vec<Variant>, Error> = variants
+        .iter()
+        .enumerate()
+        .map(|(i, v)| Variant::parse(v, i + 1))
+        .collect();
+    let (parsed, settings) = match (parsed, settings.plan_settings()) {
+        (Ok(p), Ok(s)) => (p, s),
+        (Err(e), _) | (_, Err(e)) => return fail(e),
+    };
+    let stop = stop_on_ctrl_c();
+    let mut reporter = Reporter::new(Output::Human);
+    let mut current = usize::MAX;
+    let result = compare(&scenario, &parsed, &settings, &stop, &mut |i, e| {
+        if i != current {
+            current = i;
+            reporter.line(&format!(
+                "variant {}: `{}`",
+                i + 1,
+                parsed.get(i).map_or("", |v| v.text.as_str())
+            ));
+        }
+        reporter.progress(e)
+    });
+    reporter.finish();
+    let table = match result {
+        Ok(t) => t,
+        Err(e) => return fail(e),
+    };
+    print!("{table}");
+    if let Some(path) = json {
+        let text = serde_json::to_string_pretty(&table).unwrap_or_default();
+        if let Err(e) = limms::output::write_atomic(path, text.as_bytes()) {
+            return fail(e);
+        }
+        println!("wrote {}", path.display());
+    }
+    if stop.load(Ordering::SeqCst) {
+        return ExitCode::from(exit::INTERRUPTED);
+    }
+    ExitCode::SUCCESS
+}
+
 fn print_summary(p: &Plan) {
     let st = &p.stats;
     let last = p.admm.iterations.last();
@@ -332,7 +438,7 @@ fn run_check(path: &Path, scenario: Option<&str>, tolerance: f64) -> ExitCode {
     };
     if let Some(name) = scenario {
         match Scenario::load(name) {
-            Ok(s) if s == p.scenario => {}
+            Ok(s) if s == p.scenario.without_flag_rules() => {}
             Ok(_) => {
                 eprintln!("error: the plan's embedded scenario differs from `{name}`");
                 return ExitCode::from(exit::CHECK_FAILED);

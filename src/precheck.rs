@@ -4,7 +4,7 @@
 use crate::error::{Error, Infeasibility};
 use crate::formulation::BoxMode;
 use crate::model::{chain_length, World, BOX_FACES};
-use crate::scenario::{GoalMode, RegionKind, RuleKind, RuleTarget, Scenario};
+use crate::scenario::{GoalMode, RegionKind, RuleTarget, Scenario};
 use crate::Result;
 
 /// Fails with an [`Error::Infeasible`] when a scenario is certainly infeasible.
@@ -25,8 +25,8 @@ pub fn smallest_team(s: &Scenario) -> usize {
             let mut t = s.clone();
             t.units.count = k;
             // Rules about units the smaller team lacks do not apply to it.
-            t.require.retain(|r| r.unit.is_none_or(|l| l < k));
-            t.forbid.retain(|r| r.unit.is_none_or(|l| l < k));
+            t.require.retain(|r| r.fits_team(k));
+            t.forbid.retain(|r| r.fits_team(k));
             precheck(&t).is_ok()
         })
         .unwrap_or(s.units.count)
@@ -224,16 +224,12 @@ pub fn goal_reach(s: &Scenario, world: &World) -> Result<()> {
     Ok(())
 }
 
-/// Whether a `[[forbid]]` rule excludes box mode `mode` of box `b` at every knot.
+/// The label of a user rule that excludes box mode `mode` of box `b` at every knot.
 fn forbidden_throughout(s: &Scenario, b: usize, mode: BoxMode) -> Option<String> {
     let rules = s.mode_rules("scenario").ok()?;
     rules
         .iter()
-        .find(|r| {
-            r.kind == RuleKind::Forbid
-                && r.target == RuleTarget::Box(b, mode)
-                && r.covers_all(s.horizon)
-        })
+        .find(|r| r.excludes(RuleTarget::Box(b, mode)) && r.covers_all(s.horizon))
         .map(|r| r.label())
 }
 

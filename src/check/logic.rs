@@ -8,8 +8,10 @@ use std::collections::BTreeMap;
 use super::{box_mode_name, mode_name, Acc, Ctx};
 use crate::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
 use crate::model::{End, BOX_FACES, FACE_NAMES};
-use crate::output::plan::{Connection, UnitState};
-use crate::scenario::{RuleKind, RuleTarget};
+use crate::output::plan::{Connection, Step, UnitState};
+use crate::scenario::{
+    Counted, LatchPattern, LatchTo, ResolvedRule, RuleKind, RuleSubject, RuleTarget,
+};
 
 /// A unit end latched to a box face: (unit, end, contact kind).
 type Holder = (usize, EndName, ContactKind);
@@ -365,8 +367,174 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
     }
 }
 
-/// User rules (`[[require]]` / `[[forbid]]` of the embedded scenario): the
-/// named unit or box has (or lacks) the mode at every knot of the range.
+/// Whether connection `c` of unit `l` is one a latch pattern matches.
+fn latch_matches(p: &LatchPattern, l: usize, c: &Connection) -> bool {
+    let end_ok = |want: Option<End>, e: EndName| want.is_none_or(|w| w == End::from(e));
+    if p.unit.is_some_and(|u| u != l) || !end_ok(p.end, c.end) {
+        return false;
+    }
+    match (p.to, c.to) {
+        (LatchTo::Anchor(w), Target::WallAnchor { anchor }) => w == anchor,
+        (
+            LatchTo::Box {
+                box_index,
+                face,
+                contact,
+            },
+            Target::BoxAnchor {
+                box_index: b,
+                face: f,
+                contact: k,
+            },
+        ) => box_index == b && face.is_none_or(|x| x == f) && contact.is_none_or(|x| x == k),
+        (LatchTo::Unit { unit, end }, Target::Unit { unit: m, end: e }) => {
+            unit == m && end_ok(end, e)
+        }
+        _ => false,
+    }
+}
+
+/// A swinging unit: in leg mode, no end in ground contact, and no unit
+/// latched to it (an add-leg under its foot would carry it).
+fn swinging(u: &UnitState) -> bool {
+    u.mode == UnitMode::Leg && u.ground_contact.is_empty() && unit_links(u).next().is_none()
+}
+
+/// Whether a `when` condition holds at a knot (`None`: the plan lacks the entity).
+fn condition_holds(c: RuleTarget, step: &Step) -> Option<bool> {
+    match c {
+        RuleTarget::Unit(l, m) => step.units.get(l).map(|u| u.mode == m),
+        RuleTarget::Box(b, m) => step.boxes.get(b).map(|x| x.mode == m),
+    }
+}
+
+/// The value a rule constrains at one knot and whether it is broken (`None`:
+/// the plan lacks an entity the rule names).
+fn rule_at(r: &ResolvedRule, step: &Step) -> Option<(bool, String)> {
+    let require = r.kind == RuleKind::Require;
+    Some(match &r.subject {
+        RuleSubject::UnitModes(l, ms) => {
+            let m = step.units.get(*l)?.mode;
+            (
+                ms.contains(&m) != require,
+                format!("unit {l} is {}", mode_name(m)),
+            )
+        }
+        RuleSubject::BoxModes(b, ms) => {
+            let m = step.boxes.get(*b)?.mode;
+            (
+                ms.contains(&m) != require,
+                format!("box {b} is {}", box_mode_name(m)),
+            )
+        }
+        RuleSubject::Latch(p) => {
+            let found: Vec<String> = step
+                .units
+                .iter()
+                .enumerate()
+                .flat_map(|(l, u)| {
+                    u.connections
+                        .iter()
+                        .filter(move |c| latch_matches(p, l, c))
+                        .map(move |c| {
+                            format!("unit {l} {} end → {}", end_name(c.end), describe(&c.to))
+                        })
+                })
+                .collect();
+            let what = match (found.is_empty(), p.unit.and_then(|l| step.units.get(l))) {
+                (false, _) => found.join(", "),
+                (true, Some(u)) => {
+                    let has: Vec<String> = u
+                        .connections
+                        .iter()
+                        .map(|c| format!("{} end → {}", end_name(c.end), describe(&c.to)))
+                        .collect();
+                    format!(
+                        "no matching connection; unit {} has {}",
+                        p.unit.unwrap_or_default(),
+                        if has.is_empty() {
+                            "none".to_string()
+                        } else {
+                            has.join(", ")
+                        }
+                    )
+                }
+                (true, None) => "no matching connection".to_string(),
+            };
+            (found.is_empty() == require, what)
+        }
+        RuleSubject::Count {
+            counted,
+            at_least,
+            at_most,
+        } => {
+            let n = step
+                .units
+                .iter()
+                .filter(|u| match counted {
+                    Counted::Mode(m) => u.mode == *m,
+                    Counted::Swinging => swinging(u),
+                })
+                .count();
+            let broken = n < *at_least || at_most.is_some_and(|hi| n > hi);
+            (broken, format!("{n} counted"))
+        }
+        RuleSubject::Gait(_) => (false, String::new()),
+    })
+}
+
+/// A gait rule: at most one of its units swings per knot, and the swings
+/// (maximal runs of knots) follow the cyclic order.
+fn gait(r: &ResolvedRule, steps: &[Step], acc: &mut Acc, order: &[usize]) {
+    let mut previous: Option<usize> = None; // position in `order` of the last swing
+    let mut current: Option<usize> = None;
+    for t in r.first..=r.last {
+        let Some(step) = steps.get(t) else {
+            acc.add(f64::INFINITY, || format!("{}: knot {t} missing", r.label()));
+            return;
+        };
+        let now: Vec<usize> = (0..order.len())
+            .filter(|&i| step.units.get(order[i]).is_some_and(swinging))
+            .collect();
+        acc.rule(now.len() > 1, || {
+            format!(
+                "knot {t}: {} (gait) — units {:?} swing at once",
+                r.label(),
+                now.iter().map(|&i| order[i]).collect::<Vec<_>>()
+            )
+        });
+        let Some(&i) = now.first() else {
+            if current.is_some() {
+                previous = current.take();
+            }
+            continue;
+        };
+        if current == Some(i) {
+            continue;
+        }
+        if let Some(c) = current {
+            previous = Some(c);
+        }
+        if let Some(p) = previous {
+            let next = (p + 1) % order.len();
+            acc.rule(i != next, || {
+                format!(
+                    "knot {t}: {} (gait) — unit {} swings after unit {}; the order says unit {} is next",
+                    r.label(),
+                    order[i],
+                    order[p],
+                    order[next]
+                )
+            });
+        }
+        current = Some(i);
+    }
+}
+
+/// User rules (`[[require]]` / `[[forbid]]` of the embedded scenario, file
+/// and flag rules alike): at each knot of its range where its `when`
+/// condition holds, a rule's modes, latches or count hold (require) or do
+/// not (forbid); a gait rule's swings follow its order.
 pub(crate) fn user_rules(ctx: &Ctx, acc: &mut Acc) {
     let rules = match ctx.s.mode_rules("plan.json") {
         Ok(r) => r,
@@ -377,33 +545,38 @@ pub(crate) fn user_rules(ctx: &Ctx, acc: &mut Acc) {
     };
     let steps = ctx.steps();
     for r in rules {
+        if let RuleSubject::Gait(order) = &r.subject {
+            gait(&r, steps, acc, order);
+            continue;
+        }
         for t in r.first..=r.last {
             let Some(step) = steps.get(t) else {
                 acc.add(f64::INFINITY, || format!("{}: knot {t} missing", r.label()));
                 continue;
             };
-            let (has, what) = match r.target {
-                RuleTarget::Unit(l, m) => (
-                    step.units.get(l).map(|u| u.mode == m),
-                    format!("unit {l} in {}", mode_name(m)),
-                ),
-                RuleTarget::Box(b, m) => (
-                    step.boxes.get(b).map(|x| x.mode == m),
-                    format!("box {b} in {}", box_mode_name(m)),
-                ),
+            let applies = match r.when {
+                None => Some(true),
+                Some(c) => condition_holds(c, step),
             };
-            let Some(has) = has else {
+            let Some((broken, what)) = applies.and_then(|a| {
+                if a {
+                    rule_at(&r, step)
+                } else {
+                    Some((false, String::new()))
+                }
+            }) else {
                 acc.add(f64::INFINITY, || {
                     format!("{}: knot {t} lacks the entity", r.label())
                 });
                 continue;
             };
-            let broken = match r.kind {
-                RuleKind::Require => !has,
-                RuleKind::Forbid => has,
-            };
             acc.rule(broken, || {
-                format!("knot {t}: {} ({} {what})", r.label(), r.kind.section())
+                format!(
+                    "knot {t}: {} ({} {}) — {what}",
+                    r.label(),
+                    r.kind.section(),
+                    r.describe(ctx.s)
+                )
             });
         }
     }

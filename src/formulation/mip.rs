@@ -14,8 +14,10 @@
 use super::directions::{directions, inner_scale};
 use super::{BoxMode, Chain, ContactKind, StepModes, UnitMode};
 use crate::model::{chain_length, face_offset, End, World, BOX_FACES, FACE_NORMALS, FRAMES, LINKS};
-use crate::scenario::{GoalMode, RuleKind, RuleTarget, Scenario};
+use crate::scenario::{GoalMode, Scenario};
 use crate::solve::{Expr, MipModel, Var};
+
+mod user_rules;
 
 /// Three variables of a 3-vector.
 pub type Var3 = [Var; 3];
@@ -460,6 +462,15 @@ impl Builder<'_> {
             .iter()
             .filter(|c| pred(c))
             .map(|c| c.var)
+            .collect()
+    }
+
+    /// The wall-anchor binaries at knot t whose (unit, end, anchor) satisfy `pred`.
+    fn wall_vars(&self, t: usize, pred: impl Fn(usize, End, usize) -> bool) -> Vec<Var> {
+        self.v.wall[t]
+            .iter()
+            .filter(|c| pred(c.0, c.1, c.2))
+            .map(|c| c.3)
             .collect()
     }
 
@@ -1017,27 +1028,6 @@ impl Builder<'_> {
                     }
                     self.m.ge(e);
                 }
-            }
-        }
-    }
-
-    /// `[[require]]` / `[[forbid]]`: the named mode binary is fixed to 1 / 0
-    /// over the rule's knots.
-    fn user_rules(&mut self) {
-        // The scenario is validated before a MIP is built; an invalid rule
-        // here would be a caller bug, and contributes nothing.
-        let rules = self.s.mode_rules("scenario").unwrap_or_default();
-        for r in rules {
-            let value = match r.kind {
-                RuleKind::Require => 1.0,
-                RuleKind::Forbid => 0.0,
-            };
-            for t in r.first..=r.last.min(self.horizon - 1) {
-                let var = match r.target {
-                    RuleTarget::Unit(l, m) => self.v.unit_mode[l][t][m.index()],
-                    RuleTarget::Box(b, m) => self.v.box_mode[b][t][m.index()],
-                };
-                self.m.fix(var, value);
             }
         }
     }

@@ -3,12 +3,17 @@
 //! scenarios shipped under `scenarios/`.
 
 mod builtin;
+mod flags;
 mod locate;
 mod rules;
 mod validate;
 
 pub use builtin::{builtin, builtin_names, BuiltinScenario};
-pub use rules::{ModeRule, ResolvedRule, RuleKind, RuleTarget};
+pub use flags::FLAG_GRAMMAR;
+pub use rules::{
+    Condition, Counted, EndSpec, LatchPattern, LatchTarget, LatchTo, ResolvedRule, RuleKind,
+    RuleSubject, RuleTarget, UserRule,
+};
 
 use serde::{Deserialize, Serialize};
 
@@ -45,12 +50,13 @@ pub struct Scenario {
     /// Objective weights.
     #[serde(default)]
     pub objective: ObjectiveWeights,
-    /// User constraints: modes that must hold (`[[require]]`).
+    /// User rules that must hold (`[[require]]`): modes, latches, counts,
+    /// a gait.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub require: Vec<ModeRule>,
-    /// User constraints: modes that must not occur (`[[forbid]]`).
+    pub require: Vec<UserRule>,
+    /// User rules that must not hold (`[[forbid]]`): modes, latches.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub forbid: Vec<ModeRule>,
+    pub forbid: Vec<UserRule>,
 }
 
 /// Step durations: a single Δt or one per step.
