@@ -5,6 +5,7 @@ use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
 
 use crate::admm::{self, AdmmOutcome, AdmmSettings};
+use crate::error::{Error, Infeasibility};
 use crate::formulation::mip::MipFormulation;
 use crate::formulation::nlp::KnotState;
 use crate::formulation::{ContactKind, EndName, Family, StepModes};
@@ -14,8 +15,8 @@ use crate::output::plan::{
     UnitState, SCHEMA_VERSION,
 };
 use crate::polish::{self, PolishOutcome};
-use crate::scenario::Scenario;
-use crate::solve::{MipSolverChoice, NlpSettings};
+use crate::scenario::{ResolvedRule, RuleKind, Scenario};
+use crate::solve::{MipBackend, MipSettings, MipSolverChoice, MipStatus, NlpSettings};
 use crate::Result;
 
 /// Settings of a planning run, with documented defaults.
@@ -84,7 +85,16 @@ pub fn plan(
         stop,
         progress,
         &mut on_iterate,
-    )?;
+    )
+    .map_err(|e| match e {
+        Error::Infeasible(why) => Error::Infeasible(blame_rules(
+            s,
+            mip_backend.as_ref(),
+            &settings.admm.first_mip,
+            why,
+        )),
+        e => e,
+    })?;
     let interrupted = stop.load(std::sync::atomic::Ordering::SeqCst);
     let (mut outcome, pol) = best.expect("ADMM offers every iterate");
     outcome.history = last.history;
@@ -108,6 +118,91 @@ pub fn plan(
     };
     plan.check = crate::check::check_plan(&plan, settings.check_tolerance);
     Ok(plan)
+}
+
+/// Whether the MIP of `s` has a feasible point (the first one found within
+/// `settings`' time limit; a time-out counts as "not shown infeasible").
+fn mip_feasible(s: &Scenario, backend: &dyn MipBackend, settings: &MipSettings) -> bool {
+    let world = World::new(s);
+    let mut mip = MipFormulation::new(s, &world);
+    for c in &mut mip.model.columns {
+        c.objective = 0.0;
+    }
+    let first = MipSettings {
+        node_limit: None,
+        solution_limit: Some(1),
+        ..settings.clone()
+    };
+    let sol = backend.solve(&mip.model, None, &first);
+    !matches!(
+        sol.status,
+        MipStatus::Infeasible | MipStatus::InfeasibleOrUnbounded
+    )
+}
+
+/// `s` without user rule `(kind, index)`.
+fn without_rule(s: &Scenario, r: &ResolvedRule) -> Scenario {
+    let mut t = s.clone();
+    let list = match r.kind {
+        RuleKind::Require => &mut t.require,
+        RuleKind::Forbid => &mut t.forbid,
+    };
+    if r.index < list.len() {
+        list.remove(r.index);
+    }
+    t
+}
+
+/// When the MIP has no feasible point and the scenario has user rules,
+/// names the rules responsible: if the MIP without any rule is feasible, a
+/// deletion filter (drop each rule in turn while the rest stay infeasible)
+/// leaves a smallest set of rules that conflicts with the MIP's physics
+/// (logic rules, reach, forces, regions). Otherwise `why` is returned as it is.
+fn blame_rules(
+    s: &Scenario,
+    backend: &dyn MipBackend,
+    settings: &MipSettings,
+    why: Infeasibility,
+) -> Infeasibility {
+    let Ok(rules) = s.mode_rules("scenario") else {
+        return why;
+    };
+    if why.family != "mode plan" || rules.is_empty() {
+        return why;
+    }
+    let mut bare = s.clone();
+    bare.require.clear();
+    bare.forbid.clear();
+    if !mip_feasible(&bare, backend, settings) {
+        return why;
+    }
+    // Drop rules from the back so that indices of the ones kept stay valid.
+    let mut current = s.clone();
+    let mut needed = Vec::new();
+    for r in rules.iter().rev() {
+        let candidate = without_rule(&current, r);
+        if mip_feasible(&candidate, backend, settings) {
+            needed.push(r);
+        } else {
+            current = candidate;
+        }
+    }
+    needed.reverse();
+    let list: Vec<String> = needed
+        .iter()
+        .map(|r| format!("{} ({})", r.label(), r.describe(s)))
+        .collect();
+    Infeasibility {
+        family: "user rules".into(),
+        detail: format!(
+            "{} cannot hold {}with the logic rules, reach, force and region limits of the MIP: without {} it has a feasible point, with {} it has none ({})",
+            list.join(" and "),
+            if needed.len() > 1 { "together " } else { "" },
+            if needed.len() > 1 { "any one of them" } else { "it" },
+            if needed.len() > 1 { "all of them" } else { "it" },
+            why.detail
+        ),
+    }
 }
 
 fn family_map(v: &[f64]) -> BTreeMap<String, f64> {
