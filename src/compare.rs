@@ -115,6 +115,19 @@ pub enum VariantStatus {
     Interrupted,
 }
 
+impl VariantStatus {
+    /// Words for the table: `feasible`, `check failed`, …
+    pub fn label(self) -> &'static str {
+        match self {
+            VariantStatus::Feasible => "feasible",
+            VariantStatus::CheckFailed => "check failed",
+            VariantStatus::Infeasible => "infeasible",
+            VariantStatus::SolverFailure => "solver failure",
+            VariantStatus::Interrupted => "interrupted",
+        }
+    }
+}
+
 /// The result of one variant.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct VariantResult {
@@ -144,13 +157,6 @@ pub struct Comparison {
     pub scenario: String,
     /// One per variant.
     pub variants: Vec<VariantResult>,
-}
-
-fn mode_text<T: Serialize>(m: T) -> String {
-    serde_json::to_value(m)
-        .ok()
-        .and_then(|v| v.as_str().map(String::from))
-        .unwrap_or_default()
 }
 
 /// The modes a plan uses and its final goal distance.
@@ -190,7 +196,7 @@ fn summarize(s: &Scenario, p: &Plan, r: &mut VariantResult) {
             })
             .count();
         if n > 0 {
-            r.unit_modes.insert(mode_text(m), n);
+            r.unit_modes.insert(m.name().to_string(), n);
         }
     }
 }
@@ -270,7 +276,7 @@ impl VariantResult {
             .box_modes
             .iter()
             .map(|(name, ms)| {
-                let list: Vec<String> = ms.iter().map(|&m| mode_text(m)).collect();
+                let list: Vec<&str> = ms.iter().map(|&m| m.name()).collect();
                 format!("{name}: {}", list.join(","))
             })
             .collect();
@@ -310,7 +316,7 @@ impl std::fmt::Display for Comparison {
                     } else {
                         r.variant.clone()
                     },
-                    mode_text(r.status).replace('_', " "),
+                    r.status.label().to_string(),
                     r.iterations.map_or_else(|| "—".into(), |n| n.to_string()),
                     format!("{:.1}", r.seconds),
                     r.goal_distance

@@ -37,52 +37,15 @@ const FIXTURE_PLAN: &str = concat!(
     "/tests/fixtures/throwing.plan.json"
 );
 
-/// The logic-rules world with `horizon` knots, `units` units and `rules`
-/// (TOML appended at the end of the file).
+/// The logic-rules world (tests/fixtures/scenario-logic.toml: one room,
+/// wall anchors w1, w2, a 0.5 kg box) with `horizon` knots, `units` units,
+/// continuity 1 and `rules` (TOML appended at the end of the file).
 fn world_text(horizon: usize, units: usize, rules: &str) -> String {
-    format!(
-        r#"name = "steering-fixture"
-horizon = {horizon}
-dt = 1.0
-
-[limits]
-continuity = 1
-
-[[regions]]
-name = "room"
-kind = "ground"
-min = [0.0, -1.5, 0.0]
-max = [2.5, 1.5, 1.5]
-
-[[anchors]]
-name = "w1"
-position = [0.0, 0.0, 0.3]
-normal = [1.0, 0.0, 0.0]
-surface = "wall"
-
-[[anchors]]
-name = "w2"
-position = [0.0, 0.4, 0.3]
-normal = [1.0, 0.0, 0.0]
-surface = "wall"
-
-[[boxes]]
-name = "box"
-size = [0.3, 0.3, 0.3]
-mass = 0.5
-start = [0.7, 0.0, 0.15]
-
-[boxes.goal]
-min = [0.4, -0.3, 0.0]
-max = [1.0, 0.3, 0.6]
-required = false
-
-[units]
-count = {units}
-start_region = {{ min = [1.2, -1.2, 0.0], max = [2.4, 1.2, 0.5] }}
-{rules}
-"#
-    )
+    let text = include_str!("fixtures/scenario-logic.toml")
+        .replace("horizon = 3", &format!("horizon = {horizon}"))
+        .replace("continuity = 2", "continuity = 1")
+        .replace("count = 2", &format!("count = {units}"));
+    format!("{text}\n{rules}\n")
 }
 
 fn world(horizon: usize, units: usize, rules: &str) -> Scenario {
@@ -174,6 +137,15 @@ fn mode_sets_are_honoured_by_the_mip() {
     .is_some());
 }
 
+/// Unit 1's tip holds the box's −x face as an arm at knot 2.
+fn tip_arm_on_minus_x(v: &MipVars) -> Fixes {
+    v.box_anchor[2]
+        .iter()
+        .filter(|c| c.unit == 1 && c.face == 1 && c.kind == ContactKind::Arm && c.end == End::Tip)
+        .map(|c| (c.var, 1.0))
+        .collect()
+}
+
 #[test]
 fn latch_rules_are_honoured_by_the_mip() {
     // Unit 0's base on w2 at knot 1 (flag), no unit on the −x face (file).
@@ -203,30 +175,12 @@ fn latch_rules_are_honoured_by_the_mip() {
             .collect()
     })
     .is_none());
-    assert!(solve(&s, &|v| {
-        v.box_anchor[2]
-            .iter()
-            .filter(|c| {
-                c.unit == 1 && c.face == 1 && c.kind == ContactKind::Arm && c.end == End::Tip
-            })
-            .map(|c| (c.var, 1.0))
-            .collect()
-    })
-    .is_none());
+    assert!(solve(&s, &tip_arm_on_minus_x).is_none());
     // Twin of the last one without the face rule: feasible.
     let mut free = world(3, 2, "");
     free.add_flag_rules(&["box=manipulated@2".into()], &[])
         .unwrap();
-    assert!(solve(&free, &|v| {
-        v.box_anchor[2]
-            .iter()
-            .filter(|c| {
-                c.unit == 1 && c.face == 1 && c.kind == ContactKind::Arm && c.end == End::Tip
-            })
-            .map(|c| (c.var, 1.0))
-            .collect()
-    })
-    .is_some());
+    assert!(solve(&free, &tip_arm_on_minus_x).is_some());
 }
 
 #[test]

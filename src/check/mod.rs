@@ -249,21 +249,10 @@ impl<'a> Ctx<'a> {
 
 /// snake_case name of a unit mode (as in plan.json).
 pub(crate) fn mode_name(m: UnitMode) -> &'static str {
-    match m {
-        UnitMode::Free => "free",
-        UnitMode::Arm => "arm",
-        UnitMode::AddArm => "add_arm",
-        UnitMode::Leg => "leg",
-        UnitMode::AddLeg => "add_leg",
-    }
+    m.name()
 }
 
 /// snake_case name of a box mode (as in plan.json).
 pub(crate) fn box_mode_name(m: BoxMode) -> &'static str {
-    match m {
-        BoxMode::Stable => "stable",
-        BoxMode::Free => "free",
-        BoxMode::Manipulated => "manipulated",
-        BoxMode::QuadrupedBody => "quadruped_body",
-    }
+    m.name()
 }

@@ -38,6 +38,16 @@ impl BoxMode {
     pub fn index(self) -> usize {
         BoxMode::ALL.iter().position(|&m| m == self).unwrap_or(0)
     }
+
+    /// snake_case name (as in scenario files and plan.json).
+    pub fn name(self) -> &'static str {
+        match self {
+            BoxMode::Stable => "stable",
+            BoxMode::Free => "free",
+            BoxMode::Manipulated => "manipulated",
+            BoxMode::QuadrupedBody => "quadruped_body",
+        }
+    }
 }
 
 /// Mode of a unit (z_L,i in the paper).
@@ -69,6 +79,17 @@ impl UnitMode {
     /// Position in [`UnitMode::ALL`] (the MIP's one-hot index).
     pub fn index(self) -> usize {
         UnitMode::ALL.iter().position(|&m| m == self).unwrap_or(0)
+    }
+
+    /// snake_case name (as in scenario files and plan.json).
+    pub fn name(self) -> &'static str {
+        match self {
+            UnitMode::Free => "free",
+            UnitMode::Arm => "arm",
+            UnitMode::AddArm => "add_arm",
+            UnitMode::Leg => "leg",
+            UnitMode::AddLeg => "add_leg",
+        }
     }
 }
 

@@ -279,25 +279,6 @@ pub struct ResolvedRule {
     pub last: usize,
 }
 
-fn unit_mode_name(m: UnitMode) -> &'static str {
-    match m {
-        UnitMode::Free => "free",
-        UnitMode::Arm => "arm",
-        UnitMode::AddArm => "add_arm",
-        UnitMode::Leg => "leg",
-        UnitMode::AddLeg => "add_leg",
-    }
-}
-
-fn box_mode_name(m: BoxMode) -> &'static str {
-    match m {
-        BoxMode::Stable => "stable",
-        BoxMode::Free => "free",
-        BoxMode::Manipulated => "manipulated",
-        BoxMode::QuadrupedBody => "quadruped_body",
-    }
-}
-
 fn end_text(e: Option<End>) -> &'static str {
     e.map_or("any", End::name)
 }
@@ -305,8 +286,8 @@ fn end_text(e: Option<End>) -> &'static str {
 impl std::fmt::Display for RuleTarget {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match *self {
-            RuleTarget::Unit(l, m) => write!(f, "unit {l} is {}", unit_mode_name(m)),
-            RuleTarget::Box(b, m) => write!(f, "box {b} is {}", box_mode_name(m)),
+            RuleTarget::Unit(l, m) => write!(f, "unit {l} is {}", m.name()),
+            RuleTarget::Box(b, m) => write!(f, "box {b} is {}", m.name()),
         }
     }
 }
@@ -370,14 +351,13 @@ impl ResolvedRule {
             }
         };
         let body = match &self.subject {
-            RuleSubject::UnitModes(l, ms) => format!(
-                "unit {l} {}",
-                modes(ms.iter().map(|&m| unit_mode_name(m)).collect())
-            ),
+            RuleSubject::UnitModes(l, ms) => {
+                format!("unit {l} {}", modes(ms.iter().map(|&m| m.name()).collect()))
+            }
             RuleSubject::BoxModes(b, ms) => format!(
                 "box `{}` {}",
                 s.boxes.get(*b).map_or("?", |x| x.name.as_str()),
-                modes(ms.iter().map(|&m| box_mode_name(m)).collect())
+                modes(ms.iter().map(|&m| m.name()).collect())
             ),
             RuleSubject::Latch(p) => {
                 let who = p
@@ -420,7 +400,7 @@ impl ResolvedRule {
                 at_most,
             } => {
                 let what = match counted {
-                    Counted::Mode(m) => format!("units in {}", unit_mode_name(*m)),
+                    Counted::Mode(m) => format!("units in {}", m.name()),
                     Counted::Swinging => "swinging units".to_string(),
                 };
                 match at_most {
