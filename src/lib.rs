@@ -14,6 +14,7 @@ pub mod check;
 pub mod error;
 pub mod formulation;
 pub mod model;
+pub mod motion;
 pub mod output;
 pub mod planner;
 pub mod polish;

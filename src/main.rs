@@ -78,6 +78,18 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Sample a plan as joint trajectories: DIR/unit<l>.csv per unit and
+    /// DIR/trajectory.json (angles, velocities, base pose, latch events).
+    Export {
+        /// plan.json to export.
+        plan: PathBuf,
+        /// Sample rate, Hz (> 0, ≤ 10000).
+        #[arg(long, allow_negative_numbers = true)]
+        rate: f64,
+        /// Output directory (default: the plan's directory).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// Write the scenario's first ADMM MIP (modes, regions, dynamics) as free MPS.
     ExportMip {
         /// Built-in scenario name or path to a TOML file.
@@ -152,6 +164,7 @@ fn main() -> ExitCode {
             )
         }
         Command::Render { plan, out } => run_render(&plan, out),
+        Command::Export { plan, rate, out } => run_export(&plan, rate, out),
         Command::ExportMip { scenario, file } => {
             let s = match Scenario::load(&scenario) {
                 Ok(s) => s,
@@ -363,6 +376,9 @@ fn run_check(path: &Path, scenario: Option<&str>, tolerance: f64) -> ExitCode {
         report.max_violation,
         tolerance
     );
+    if let Some(e) = &report.executability {
+        print_executability(e);
+    }
     if report.passed {
         ExitCode::SUCCESS
     } else {
@@ -370,35 +386,87 @@ fn run_check(path: &Path, scenario: Option<&str>, tolerance: f64) -> ExitCode {
     }
 }
 
+/// The plan's directory, or `.` for a bare file name.
+fn plan_dir(path: &Path) -> PathBuf {
+    path.parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
+}
+
+/// Reads a plan that is well-formed enough to render or export.
+fn read_well_formed(path: &Path) -> limms::Result<Plan> {
+    let p = limms::output::read_plan(path)?;
+    limms::check::require_well_formed(&p, &path.display().to_string())?;
+    Ok(p)
+}
+
+fn print_executability(e: &limms::output::plan::ExecutabilityReport) {
+    println!("executability (reported, not counted in the verdict):");
+    for f in &e.families {
+        println!(
+            "{:<12} {:<6} excess {:.3e}  {}",
+            f.family,
+            if f.passed { "ok" } else { "OVER" },
+            f.max_violation,
+            f.worst
+        );
+    }
+    for j in &e.joints {
+        let at = |k: Option<usize>| k.map_or("-".to_string(), |k| k.to_string());
+        println!(
+            "  unit {} joint {}: max speed {:.3} rad/s (step {}), max torque {:.3} N·m (knot {})",
+            j.unit,
+            j.joint,
+            j.max_speed,
+            at(j.speed_step),
+            j.max_torque,
+            at(j.torque_knot)
+        );
+    }
+    println!(
+        "limits: joint speed {} rad/s, joint torque {} N·m: {}",
+        e.joint_speed_limit,
+        e.joint_torque_limit,
+        if e.within_limits {
+            "within"
+        } else {
+            "EXCEEDED"
+        }
+    );
+}
+
 fn run_render(path: &Path, out: Option<PathBuf>) -> ExitCode {
-    let p = match limms::output::read_plan(path) {
+    // The viewer needs a well-formed plan (counts, indices, finite numbers);
+    // the other checker families may fail: the page shows the plan's verdict.
+    let p = match read_well_formed(path) {
         Ok(p) => p,
         Err(e) => return fail(e),
     };
-    // The viewer needs a well-formed plan (counts, indices, finite numbers);
-    // the other checker families may fail: the page shows the plan's verdict.
-    let report = limms::check::check_plan(&p, 1e-6);
-    if let Some(f) = report
-        .families
-        .iter()
-        .find(|f| f.family == "structure" && !f.passed)
-    {
-        return fail(Error::Plan(format!(
-            "{}: not a well-formed plan: {}",
-            path.display(),
-            f.worst
-        )));
-    }
-    let dir = out.unwrap_or_else(|| {
-        path.parent()
-            .filter(|d| !d.as_os_str().is_empty())
-            .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
-    });
+    let dir = out.unwrap_or_else(|| plan_dir(path));
     match limms::output::write_renderings(&dir, &p) {
         Ok(files) => {
             for f in files {
                 println!("wrote {}", f.display());
             }
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(e),
+    }
+}
+
+fn run_export(path: &Path, rate: f64, out: Option<PathBuf>) -> ExitCode {
+    let written = read_well_formed(path).and_then(|p| {
+        let traj = limms::motion::Trajectory::from_plan(&p, rate)?;
+        let dir = out.unwrap_or_else(|| plan_dir(path));
+        let files = limms::motion::write_trajectory(&dir, &traj)?;
+        Ok((traj, files))
+    });
+    match written {
+        Ok((traj, files)) => {
+            for f in files {
+                println!("wrote {}", f.display());
+            }
+            println!("{}", traj.speed_report());
             ExitCode::SUCCESS
         }
         Err(e) => fail(e),

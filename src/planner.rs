@@ -256,6 +256,7 @@ fn assemble(s: &Scenario, admm: &AdmmOutcome, pol: &PolishOutcome, complete: boo
             max_violation: f64::NAN,
             tolerance: 0.0,
             families: Vec::new(),
+            executability: None,
         },
     }
 }

@@ -178,6 +178,7 @@ fn envelope(scenario: Scenario, steps: Vec<Step>) -> Plan {
             max_violation: 0.0,
             tolerance: TOL,
             families: Vec::new(),
+            executability: None,
         },
     }
 }

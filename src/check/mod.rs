@@ -7,17 +7,23 @@
 //! `structure`, `logic`, `initial`, `kinematics`, `latching`, `regions`,
 //! `collision`, `forces`, `moments`, `dynamics`, `speed`, `goal`.
 //!
+//! A separate `executability` section (`joint_speed`, `joint_torque`)
+//! reports the joint-level limits per unit and joint; it does not count
+//! towards `passed` (see README, "Executable motions").
+//!
 //! The checker never panics: a malformed plan (wrong counts, NaN, dangling
 //! indices) is reported as an infinite violation of `structure`, and the other
 //! families skip what they cannot read.
 
+mod executability;
 mod geometry;
 mod logic;
 mod physics;
 mod separation;
 mod structure;
-mod v3;
+pub(crate) mod v3;
 
+pub use executability::{executability, EXECUTABILITY_FAMILIES};
 pub use separation::overlap_depth;
 
 use crate::formulation::{BoxMode, UnitMode};
@@ -73,11 +79,39 @@ pub fn check_plan(plan: &Plan, tolerance: f64) -> CheckReport {
     families.push(run("speed", false, &geometry::speed));
     families.push(run("goal", false, &geometry::goal));
     let max_violation = families.iter().map(|f| f.max_violation).fold(0.0, f64::max);
+    // A bug in the executability report must not take the caller down either.
+    let executability = std::panic::catch_unwind(|| executability(plan, tolerance))
+        .ok()
+        .flatten();
     CheckReport {
         passed: families.iter().all(|f| f.passed),
         max_violation,
         tolerance,
         families,
+        executability,
+    }
+}
+
+/// `Ok` when a plan is well-formed enough to be rendered or exported (its
+/// `structure` family holds: counts, indices, finite numbers); otherwise a
+/// [`crate::Error::Plan`] naming `origin` and the problem.
+pub fn require_well_formed(plan: &Plan, origin: &str) -> crate::Result<()> {
+    let mut acc = Acc::new("structure", true);
+    let ctx = Ctx::new(plan);
+    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        structure::structure(&ctx, &mut acc)
+    }));
+    // The tolerance of `limms check` and `render` (time errors within it pass).
+    let f = acc.finish(1e-6);
+    match outcome {
+        Ok(()) if f.passed => Ok(()),
+        Ok(()) => Err(crate::Error::Plan(format!(
+            "{origin}: not a well-formed plan: {}",
+            f.worst
+        ))),
+        Err(_) => Err(crate::Error::Plan(format!(
+            "{origin}: not a well-formed plan (internal error of the structure check)"
+        ))),
     }
 }
 

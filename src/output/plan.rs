@@ -207,4 +207,50 @@ pub struct CheckReport {
     pub tolerance: f64,
     /// Per family.
     pub families: Vec<FamilyCheck>,
+    /// Joint-level limits (speed, torque): reported, not counted in
+    /// `passed`. Absent in plans written before it existed, and when the
+    /// plan's frames cannot be read.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub executability: Option<ExecutabilityReport>,
+}
+
+/// Whether a plan's joint motion is executable by the robot: joint speeds
+/// and static joint torques against the robot's limits. Reported by the
+/// checker; it does not change [`CheckReport::passed`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExecutabilityReport {
+    /// Both families are within their limits (to the check tolerance).
+    pub within_limits: bool,
+    /// `robot.joint_speed`, rad/s.
+    pub joint_speed_limit: f64,
+    /// `robot.joint_torque`, N·m.
+    pub joint_torque_limit: f64,
+    /// Largest round-trip residual of the joint-angle recovery (m, or
+    /// unitless for rotation entries): how far the frames are from any pose
+    /// of the chain.
+    pub angle_residual: f64,
+    /// `joint_speed` and `joint_torque`: the largest excess over the limit
+    /// (rad/s, N·m; 0 when within) and where.
+    pub families: Vec<FamilyCheck>,
+    /// One per unit and joint, unit-major.
+    pub joints: Vec<JointExtremes>,
+}
+
+/// The largest speed and torque of one joint of one unit over the plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointExtremes {
+    /// Unit l.
+    pub unit: usize,
+    /// Joint k, 1…6.
+    pub joint: usize,
+    /// max_t |θ_k[t+1] − θ_k[t]| / Δt[t], rad/s.
+    pub max_speed: f64,
+    /// The step t (t → t+1) of `max_speed` (`null` for a one-knot plan).
+    pub speed_step: Option<usize>,
+    /// max_t τ_k[t], N·m.
+    pub max_torque: f64,
+    /// The knot of `max_torque`.
+    pub torque_knot: Option<usize>,
 }

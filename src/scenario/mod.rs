@@ -119,6 +119,13 @@ pub struct Robot {
     pub joint_axes: Vec<JointAxis>,
     /// Unit mass, kg.
     pub mass: f64,
+    /// m_j: mass of each of the 7 links, kg, for the static joint torques.
+    /// Optional: the real mass distribution is not public, so by default
+    /// (absent) `mass` is spread over the links in proportion to their
+    /// lengths, m_j = mass · ℓ_j / Σℓ, each at its link's midpoint
+    /// ([`Robot::link_mass`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub link_masses: Option<Vec<f64>>,
     /// Joint speed limit, rad/s.
     pub joint_speed: f64,
     /// Joint torque limit, N·m.
@@ -138,8 +145,20 @@ impl Default for Robot {
                 JointAxis::Twist,
             ],
             mass: 4.14,
+            link_masses: None,
             joint_speed: 2.0,
             joint_torque: 31.0,
+        }
+    }
+}
+
+impl Robot {
+    /// m_j: mass of link `j` (0..7), kg: `link_masses[j]` when given, else
+    /// the length share of the unit mass, mass · ℓ_j / Σℓ.
+    pub fn link_mass(&self, j: usize) -> f64 {
+        match &self.link_masses {
+            Some(m) => m[j],
+            None => self.mass * self.link_lengths[j] / self.link_lengths.iter().sum::<f64>(),
         }
     }
 }

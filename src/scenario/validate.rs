@@ -217,6 +217,19 @@ pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
         ));
     }
     positive(origin, "robot.mass", r.mass)?;
+    if let Some(m) = &r.link_masses {
+        if m.len() != LINKS {
+            return Err(Error::invalid(
+                origin,
+                "robot.link_masses",
+                format!("{} entries", m.len()),
+                format!("{LINKS} link masses, kg"),
+            ));
+        }
+        for (i, v) in m.iter().enumerate() {
+            non_negative(origin, &format!("robot.link_masses[{i}]"), *v)?;
+        }
+    }
     positive(origin, "robot.joint_speed", r.joint_speed)?;
     positive(origin, "robot.joint_torque", r.joint_torque)?;
 

@@ -1,0 +1,24 @@
+//! Executable motions: the joint angles a unit runs, its joint-level limits
+//! (speed, static torque), and the trajectory export (`limms export`).
+//!
+//! - [`joint_angles`]: θ₁…θ₆ from a unit's frames, forward kinematics, and
+//!   the unwrapped per-unit motion over the knots (the zero configuration
+//!   and the latch gauge are defined there).
+//! - [`limits`]: joint speeds between knots and static joint torques.
+//! - [`trajectory`]: the plan sampled at a rate with smooth (cubic Hermite)
+//!   interpolation, latch events, CSV / JSON writers.
+//!
+//! The checker reports the limits in its `executability` section
+//! (`check::executability`); they do not decide whether a plan passes.
+
+pub mod joint_angles;
+pub mod limits;
+pub mod rotation;
+pub mod trajectory;
+
+pub use joint_angles::{
+    forward_kinematics, plan_motions, recover_joint_angles, unit_motion, Angles, KnotAngles, Pose,
+    UnitMotion, JOINTS,
+};
+pub use limits::{joint_speeds, joint_torques, supports, Support, SupportKind};
+pub use trajectory::{write_trajectory, Trajectory};

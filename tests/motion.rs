@@ -1,0 +1,687 @@
+#![allow(clippy::needless_range_loop)]
+//! Executable motions (src/motion/): joint-angle recovery round trips,
+//! unwrapping and the latch gauge, the static joint torques on a
+//! hand-computed pose, the checker's executability section, and
+//! `limms export` (sample counts, CSV shape, latch events, bad input).
+//! Runs on synthetic frames and the committed fixture plan (no planning).
+
+mod common;
+
+use std::f64::consts::PI;
+use std::process::Command;
+
+use common::{fixture, temp_dir, FIXTURE};
+use limms::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
+use limms::motion::rotation::{from_quaternion, mul, transpose, Axis, IDENTITY};
+use limms::motion::trajectory::{latch_events, Hermite, LatchAction, LatchTarget, CSV_HEADER};
+use limms::motion::{
+    forward_kinematics, joint_torques, recover_joint_angles, supports, unit_motion, Angles, Pose,
+    SupportKind, Trajectory, JOINTS,
+};
+use limms::output::plan::{BoxState, Connection, ContactForce, Frame, Plan, Step, UnitState};
+use limms::scenario::{JointAxis, Robot};
+use proptest::prelude::*;
+
+const TOL: f64 = 1e-9;
+
+fn max_diff(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> f64 {
+    (0..3)
+        .flat_map(|i| (0..3).map(move |j| (i, j)))
+        .map(|(i, j)| (a[i][j] - b[i][j]).abs())
+        .fold(0.0, f64::max)
+}
+
+fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
+    (0..3).map(|c| (a[c] - b[c]).powi(2)).sum::<f64>().sqrt()
+}
+
+fn robot_with(axes: [bool; 6]) -> Robot {
+    Robot {
+        joint_axes: axes
+            .iter()
+            .map(|&t| if t { JointAxis::Twist } else { JointAxis::Bend })
+            .collect(),
+        ..Robot::default()
+    }
+}
+
+fn rotation(q: [f64; 4]) -> [[f64; 3]; 3] {
+    let n = q.iter().map(|c| c * c).sum::<f64>().sqrt();
+    from_quaternion(q.map(|c| c / n))
+}
+
+fn angles_strategy() -> impl Strategy<Value = Angles> {
+    // Open interval (−π, π): the recovered angle is then the same number.
+    prop::array::uniform6(-PI + 1e-6..PI - 1e-6)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// FK of random angles from a random base, recovered, FK again: the
+    /// angles come back and every frame (rotation and position) to 1e-9.
+    #[test]
+    fn recovered_angles_reproduce_the_frames(
+        angles in angles_strategy(),
+        axes in prop::array::uniform6(any::<bool>()),
+        q in prop::array::uniform4(-1.0..1.0f64).prop_filter("nonzero", |q| q.iter().map(|c| c * c).sum::<f64>() > 1e-3),
+        p in prop::array::uniform3(-3.0..3.0f64),
+    ) {
+        let robot = robot_with(axes);
+        let base = Pose { position: p, rotation: rotation(q) };
+        let frames = forward_kinematics(&robot, &base, &angles);
+        prop_assert_eq!(frames.len(), 8);
+        let rec = recover_joint_angles(&robot, &frames).unwrap();
+        for k in 0..JOINTS {
+            prop_assert!((rec.angles[k] - angles[k]).abs() < TOL, "joint {}: {} vs {}", k + 1, rec.angles[k], angles[k]);
+        }
+        prop_assert!(rec.residual < TOL, "residual {}", rec.residual);
+        let again = forward_kinematics(&robot, &base, &rec.angles);
+        for (a, b) in frames.iter().zip(&again) {
+            prop_assert!(dist(a.position, b.position) < TOL);
+            prop_assert!(max_diff(&a.rotation, &b.rotation) < TOL);
+        }
+    }
+
+    /// The cubic Hermite interpolant passes through its knots, never leaves
+    /// the range of the two knots around it (monotone tangents), starts and
+    /// ends at rest, and its derivative matches a finite difference.
+    #[test]
+    fn hermite_interpolates_without_overshoot(
+        ys in prop::collection::vec(-5.0..5.0f64, 2..12),
+        hs in prop::collection::vec(0.05..1.0f64, 12),
+    ) {
+        let mut ts = vec![0.0];
+        for i in 1..ys.len() {
+            ts.push(ts[i - 1] + hs[i]);
+        }
+        let h = Hermite::new(&ts, &ys);
+        for i in 0..ys.len() {
+            prop_assert!((h.eval(ts[i]).0 - ys[i]).abs() < 1e-12);
+        }
+        prop_assert!(h.eval(ts[0]).1.abs() < 1e-12);
+        prop_assert!(h.eval(*ts.last().unwrap()).1.abs() < 1e-12);
+        for i in 0..ys.len() - 1 {
+            let (lo, hi) = (ys[i].min(ys[i + 1]), ys[i].max(ys[i + 1]));
+            for j in 1..20 {
+                let s = ts[i] + (ts[i + 1] - ts[i]) * j as f64 / 20.0;
+                let (y, dy) = h.eval(s);
+                prop_assert!(y >= lo - 1e-12 && y <= hi + 1e-12, "{} outside [{}, {}]", y, lo, hi);
+                let e = 1e-6;
+                let fd = (h.eval(s + e).0 - h.eval(s - e).0) / (2.0 * e);
+                prop_assert!((fd - dy).abs() < 1e-5 * (1.0 + dy.abs()), "{} vs {}", fd, dy);
+            }
+        }
+    }
+}
+
+/// The fixture with unit 0's frames replaced by FK of `angles(t)` from
+/// `base(t)`, everything else (connections, times) kept.
+fn plan_with_frames(frames: impl Fn(usize) -> Vec<Frame>) -> Plan {
+    let mut p = fixture();
+    for (t, s) in p.steps.iter_mut().enumerate() {
+        s.units[0].frames = frames(t);
+    }
+    p
+}
+
+#[test]
+fn angles_are_unwrapped_across_knots() {
+    // Joints 2–5 turn by 0.9 rad per knot, far past ±π over 14 knots; an
+    // unlatched unit (connections removed) keeps its twists constant.
+    let robot = Robot::default();
+    let synth = |t: usize| -> Angles {
+        let a = 0.9 * t as f64;
+        [0.3, a, -a, 0.5 * a, 2.0 * a - 3.0, -0.2]
+    };
+    let base = Pose {
+        position: [0.5, 0.0, 0.2],
+        rotation: IDENTITY,
+    };
+    let mut p = plan_with_frames(|t| forward_kinematics(&robot, &base, &synth(t)));
+    for s in &mut p.steps {
+        s.units[0].connections.clear();
+    }
+    let m = unit_motion(&p, 0).unwrap();
+    assert_eq!(m.angles.len(), p.steps.len());
+    for (t, a) in m.angles.iter().enumerate() {
+        for k in 0..JOINTS {
+            assert!(
+                (a[k] - synth(t)[k]).abs() < TOL,
+                "knot {t} joint {}: {} vs {}",
+                k + 1,
+                a[k],
+                synth(t)[k]
+            );
+        }
+    }
+    assert!(
+        m.angles.last().unwrap()[1] > 11.0,
+        "no 2π wrap: {:?}",
+        m.angles.last()
+    );
+    for w in m.angles.windows(2) {
+        for k in 0..JOINTS {
+            assert!((w[1][k] - w[0][k]).abs() < PI);
+        }
+    }
+}
+
+#[test]
+fn a_latched_end_keeps_its_roll_and_the_twist_joint_takes_it() {
+    // The planner's gauge: the end links share their neighbour's frame
+    // (θ₁ = θ₆ = 0 in the frames). The fixture's unit 0 has its base on the
+    // wall anchor at knots 1…12 and its tip on the box at 2…4 and 9…11.
+    // Synthetic motion: the physical base frame R₀ is fixed and joint 1
+    // turns; written in the planner's gauge, frame 0 turns with link 1.
+    let robot = Robot::default();
+    let r0 = rotation([0.9, 0.1, -0.3, 0.2]);
+    let theta1 = |t: usize| 0.25 * t as f64 - 1.0;
+    let synth = |t: usize| -> Angles {
+        let a = 0.1 * t as f64;
+        [theta1(t), 0.4 + a, -0.3, 0.2 - a, 0.5, 0.0]
+    };
+    let base = Pose {
+        position: [0.0, 0.0, 0.15],
+        rotation: r0,
+    };
+    let gauge = |t: usize| {
+        let mut f = forward_kinematics(&robot, &base, &synth(t));
+        f[0].rotation = f[1].rotation;
+        f
+    };
+    let p = plan_with_frames(gauge);
+    let m = unit_motion(&p, 0).unwrap();
+    let on_wall = |t: usize| {
+        p.steps[t].units[0]
+            .connections
+            .iter()
+            .any(|c| c.end == EndName::Base && matches!(c.to, Target::WallAnchor { .. }))
+    };
+    let latched: Vec<usize> = (0..p.steps.len()).filter(|&t| on_wall(t)).collect();
+    assert_eq!(latched, [1, 2, 3, 4, 9, 10, 11, 12]);
+    for (first, last) in [(1, 4), (9, 12)] {
+        for t in first..=last {
+            // Base orientation constant over a latch; joint 1 moves as the synthetic one.
+            assert!(
+                max_diff(&m.base[t].rotation, &m.base[first].rotation) < TOL,
+                "knot {t}"
+            );
+            let d = m.angles[t][0] - m.angles[first][0];
+            assert!(
+                (d - (theta1(t) - theta1(first))).abs() < TOL,
+                "knot {t}: Δθ₁ {d}"
+            );
+        }
+    }
+    // Unlatched (knots 5…8) and at the knot it latches again (9), the
+    // twist holds its value and the free end turns instead.
+    for t in 5..=9 {
+        assert_eq!(m.angles[t][0], m.angles[4][0], "knot {t}");
+    }
+    // The base does not roll in its latch: relative to the physical R₀ it
+    // differs only by the (constant) twist at the latch knot.
+    let rel = mul(&transpose(&r0), &m.base[1].rotation);
+    let roll = limms::motion::rotation::angle_about(Axis::X, &rel);
+    assert!(max_diff(&rel, &limms::motion::rotation::about(Axis::X, roll)) < TOL);
+    // FK of the recovered motion reproduces every position and the frames
+    // 1…5; the end frames only up to a roll about their own axis.
+    for t in 0..p.steps.len() {
+        let fk = forward_kinematics(&robot, &m.base[t], &m.angles[t]);
+        let f = &p.steps[t].units[0].frames;
+        for j in 0..8 {
+            assert!(
+                dist(fk[j].position, f[j].position) < TOL,
+                "knot {t} frame {j}"
+            );
+        }
+        for j in 1..=5 {
+            assert!(
+                max_diff(&fk[j].rotation, &f[j].rotation) < TOL,
+                "knot {t} frame {j}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_fixture_plan_round_trips_to_its_own_violation_level() {
+    let p = fixture();
+    let robot = &p.scenario.robot;
+    let m = unit_motion(&p, 0).unwrap();
+    // The checker puts the plan's kinematics violation at 4.5e-9.
+    assert!(m.residual < 1e-7, "residual {}", m.residual);
+    for t in 0..p.steps.len() {
+        let fk = forward_kinematics(robot, &m.base[t], &m.angles[t]);
+        let f = &p.steps[t].units[0].frames;
+        for j in 0..8 {
+            assert!(
+                dist(fk[j].position, f[j].position) < 1e-7,
+                "knot {t} frame {j}"
+            );
+        }
+        for j in 1..=5 {
+            assert!(
+                max_diff(&fk[j].rotation, &f[j].rotation) < 1e-7,
+                "knot {t} frame {j}"
+            );
+        }
+        let raw = recover_joint_angles(robot, f).unwrap();
+        assert!(raw.residual < 1e-7);
+    }
+    for w in m.angles.windows(2) {
+        for k in 0..JOINTS {
+            assert!((w[1][k] - w[0][k]).abs() <= PI + 1e-12);
+        }
+    }
+}
+
+// ---------------------------------------------------------------- torque
+
+/// A straight unit along +x from the origin, bend axes along +y (so gravity
+/// loads the bend joints), latched to a wall anchor at `wall` and to the
+/// box's −x face at the other end; the arm pushes the box up with 5 N.
+fn horizontal_arm(wall: EndName) -> Step {
+    let robot = Robot::default();
+    // Columns x = +x, y = z × x = −z, z = +y.
+    let r = [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]];
+    let frames = forward_kinematics(
+        &robot,
+        &Pose {
+            position: [0.0; 3],
+            rotation: r,
+        },
+        &[0.0; 6],
+    );
+    let other = if wall == EndName::Base {
+        EndName::Tip
+    } else {
+        EndName::Base
+    };
+    Step {
+        index: 0,
+        time: 0.0,
+        dt: None,
+        boxes: vec![BoxState {
+            position: [1.136, 0.0, 0.0],
+            velocity: [0.0; 3],
+            mode: BoxMode::Manipulated,
+            region: "room".into(),
+        }],
+        units: vec![UnitState {
+            mode: UnitMode::Arm,
+            frames,
+            connections: vec![
+                Connection {
+                    end: wall,
+                    to: Target::WallAnchor { anchor: 0 },
+                },
+                Connection {
+                    end: other,
+                    to: Target::BoxAnchor {
+                        box_index: 0,
+                        face: 1,
+                        contact: ContactKind::Arm,
+                    },
+                },
+            ],
+            ground_contact: Vec::new(),
+        }],
+        forces: vec![ContactForce {
+            box_index: 0,
+            face: 1,
+            unit: 0,
+            kind: ContactKind::Arm,
+            force: [0.0, 0.0, 5.0],
+            latch_moment: Some([0.0; 3]),
+        }],
+    }
+}
+
+#[test]
+fn static_torque_of_a_horizontal_arm_by_hand() {
+    // Links 0.05 0.074 0.33 0.078 0.33 0.074 0.05 (Σ 0.986 m), m_j = 4.14 kg
+    // · ℓ_j / 0.986 at the link midpoints, g = 9.81; frames at
+    // s = 0, 0.05, 0.124, 0.454, 0.532, 0.862, 0.936, 0.986. Base on the
+    // wall: τ_k = Σ_{j ≥ k} m_j g (mid_j − s_k) + 5 N · (0.986 − s_k).
+    // Joint 2 (s = 0.124): 4.198783 · 9.81 · 0.371522 + 5 · 0.862 = 19.6130 N·m.
+    let robot = Robot::default();
+    let s = [0.0, 0.05, 0.124, 0.454, 0.532, 0.862, 0.936, 0.986];
+    let len = &robot.link_lengths;
+    let by_hand = |k: usize, links: std::ops::Range<usize>, box_at: f64| {
+        let grav: f64 = links
+            .map(|j| 4.14 * len[j] / 0.986 * 9.81 * ((s[j] + s[j + 1]) / 2.0 - s[k]))
+            .sum();
+        (grav + 5.0 * (box_at - s[k])).abs()
+    };
+    let step = horizontal_arm(EndName::Base);
+    assert_eq!(supports(&step)[0].kind, SupportKind::Anchor);
+    let tau = joint_torques(&robot, 9.81, &step)[0];
+    assert!(
+        (tau[1] - 19.613013787829615).abs() < 1e-9,
+        "τ₂ = {}",
+        tau[1]
+    );
+    for k in 2..=5 {
+        assert!(
+            (tau[k - 1] - by_hand(k, k..7, 0.986)).abs() < 1e-9,
+            "joint {k}: {}",
+            tau[k - 1]
+        );
+    }
+    // Twists about the horizontal link axis carry no gravity moment here.
+    assert!(tau[0].abs() < 1e-12 && tau[5].abs() < 1e-12);
+
+    // The same pose held from the tip: joint 2 carries only links 0–1 and
+    // the box's reaction at the base: |Σ_{j<2} m_j g (mid_j − 0.124) + 5 · (0 − 0.124)| = 0.9367 N·m.
+    let step = horizontal_arm(EndName::Tip);
+    assert_eq!(supports(&step)[0].end, limms::model::End::Tip);
+    let tau = joint_torques(&robot, 9.81, &step)[0];
+    assert!(
+        (tau[1] - 0.9366691878296145).abs() < 1e-9,
+        "τ₂ = {}",
+        tau[1]
+    );
+    for k in 2..=5 {
+        assert!(
+            (tau[k - 1] - by_hand(k, 0..k, 0.0)).abs() < 1e-9,
+            "joint {k}"
+        );
+    }
+}
+
+#[test]
+fn link_masses_from_the_config_replace_the_length_share() {
+    let robot = Robot {
+        link_masses: Some(vec![0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0]),
+        ..Robot::default()
+    };
+    // Only the 2 kg tip link (midpoint s = 0.961) and the 5 N box load joint 2.
+    let tau = joint_torques(&robot, 9.81, &horizontal_arm(EndName::Base))[0];
+    let expect = 2.0 * 9.81 * (0.961 - 0.124) + 5.0 * 0.862;
+    assert!((tau[1] - expect).abs() < 1e-9, "{} vs {expect}", tau[1]);
+}
+
+// ---------------------------------------------------------------- checker
+
+#[test]
+fn the_checker_reports_executability_without_failing_the_plan() {
+    let p = fixture();
+    assert!(
+        p.check.executability.is_none(),
+        "an old plan reads without the section"
+    );
+    let r = limms::check::check_plan(&p, 1e-6);
+    assert!(r.passed, "executability must not decide `passed`");
+    let e = r.executability.expect("the section is there");
+    let names: Vec<&str> = e.families.iter().map(|f| f.family.as_str()).collect();
+    assert_eq!(names, limms::check::EXECUTABILITY_FAMILIES);
+    assert_eq!(e.joints.len(), p.scenario.units.count * JOINTS);
+    assert_eq!(e.joint_speed_limit, 2.0);
+    assert_eq!(e.joint_torque_limit, 31.0);
+    assert!(e.angle_residual < 1e-7);
+    // The throwing plan swings the arm far faster than 2 rad/s (speeds are
+    // not constrained by the planner): the family says so, with the place.
+    let speed = &e.families[0];
+    let worst = e.joints.iter().map(|j| j.max_speed).fold(0.0, f64::max);
+    assert!(worst > 2.0);
+    assert!(!speed.passed && (speed.max_violation - (worst - 2.0)).abs() < 1e-9);
+    assert!(speed.worst.contains("joint"), "{}", speed.worst);
+    assert!(!e.within_limits);
+    // The section survives a JSON round trip.
+    let mut q = p.clone();
+    q.check = limms::check::check_plan(&p, 1e-6);
+    let text = serde_json::to_string(&q).unwrap();
+    let back = limms::output::plan_from_json(&text, "x").unwrap();
+    assert_eq!(back.check, q.check);
+}
+
+#[test]
+fn speeds_in_the_report_are_the_knot_differences() {
+    let p = fixture();
+    let m = unit_motion(&p, 0).unwrap();
+    let e = limms::check::check_plan(&p, 1e-6).executability.unwrap();
+    for k in 0..JOINTS {
+        let j = &e.joints[k];
+        let t = j.speed_step.unwrap();
+        let dt = p.steps[t + 1].time - p.steps[t].time;
+        let w = (m.angles[t + 1][k] - m.angles[t][k]).abs() / dt;
+        assert!((j.max_speed - w).abs() < 1e-12);
+        for t in 0..p.steps.len() - 1 {
+            let dt = p.steps[t + 1].time - p.steps[t].time;
+            assert!((m.angles[t + 1][k] - m.angles[t][k]).abs() / dt <= j.max_speed + 1e-12);
+        }
+    }
+}
+
+// ---------------------------------------------------------------- export
+
+#[test]
+fn export_samples_at_the_rate_and_passes_through_the_knots() {
+    let p = fixture();
+    let duration = p.steps.last().unwrap().time;
+    let traj = Trajectory::from_plan(&p, 100.0).unwrap();
+    let u = &traj.units[0];
+    assert_eq!(u.samples.len(), (duration * 100.0).round() as usize + 1);
+    assert_eq!(u.samples.len(), 301);
+    // At rest at both ends.
+    for s in [&u.samples[0], u.samples.last().unwrap()] {
+        assert!(
+            s.velocities.iter().all(|v| v.abs() < 1e-12),
+            "{:?}",
+            s.velocities
+        );
+    }
+    // Knot times are multiples of 0.01 s: the samples there are the knots.
+    let m = unit_motion(&p, 0).unwrap();
+    for (t, step) in p.steps.iter().enumerate() {
+        let i = (step.time * 100.0).round() as usize;
+        for k in 0..JOINTS {
+            assert!((u.samples[i].angles[k] - m.angles[t][k]).abs() < 1e-9);
+        }
+        assert!(dist(u.samples[i].base_position, m.base[t].position) < 1e-9);
+    }
+    // Velocities are the derivative of the sampled angles (central
+    // differences at 1 kHz; a cubic's error is h²·y'''/6).
+    let fine = Trajectory::from_plan(&p, 1000.0).unwrap();
+    for w in fine.units[0].samples.windows(3) {
+        // The curves are C¹, not C²: skip differences across a knot.
+        if p.steps
+            .iter()
+            .any(|s| s.time > w[0].time && s.time < w[2].time)
+        {
+            continue;
+        }
+        for k in 0..JOINTS {
+            let fd = (w[2].angles[k] - w[0].angles[k]) / (w[2].time - w[0].time);
+            let v = w[1].velocities[k];
+            assert!(
+                (fd - v).abs() < 0.02 * (1.0 + v.abs()),
+                "t = {}: {fd} vs {v}",
+                w[1].time
+            );
+        }
+    }
+    let report = traj.speed_report();
+    assert!(report.contains("unit 0 joint 6"), "{report}");
+    // Mean value theorem: somewhere in each step the curve is as fast as
+    // the step's secant |Δθ|/Δt (sampled: nearly).
+    for j in &u.joint_speeds {
+        assert!(j.max_speed >= 0.95 * j.knot_max_speed, "{j:?}");
+        assert_eq!(j.within_limit, j.max_speed <= 2.0);
+    }
+}
+
+#[test]
+fn latch_events_follow_the_connections() {
+    let p = fixture();
+    let ev = latch_events(&p, 0);
+    let wall = LatchTarget::WallAnchor {
+        anchor: 0,
+        name: p.scenario.anchors[0].name.clone(),
+    };
+    let face = LatchTarget::BoxAnchor {
+        box_index: 0,
+        name: "box".into(),
+        face: 1,
+        face_name: "-x".into(),
+        contact: ContactKind::Arm,
+    };
+    let got: Vec<(usize, LatchAction, EndName, &LatchTarget)> = ev
+        .iter()
+        .map(|e| (e.knot, e.event, e.end, &e.target))
+        .collect();
+    use EndName::{Base, Tip};
+    use LatchAction::{Latch, Unlatch};
+    assert_eq!(
+        got,
+        vec![
+            (1, Latch, Base, &wall),
+            (2, Latch, Tip, &face),
+            (5, Unlatch, Base, &wall),
+            (5, Unlatch, Tip, &face),
+            (9, Latch, Base, &wall),
+            (9, Latch, Tip, &face),
+            (12, Unlatch, Tip, &face),
+            (13, Unlatch, Base, &wall),
+        ]
+    );
+    for e in &ev {
+        assert_eq!(e.time, p.steps[e.knot].time);
+        // An event at knot t is exactly a change of that end's connection.
+        let at = |t: usize| {
+            p.steps[t].units[0]
+                .connections
+                .iter()
+                .any(|c| c.end == e.end)
+        };
+        assert_eq!(at(e.knot), e.event == Latch);
+        assert_eq!(at(e.knot - 1), e.event == Unlatch);
+    }
+}
+
+fn limms(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_limms"))
+        .args(args)
+        .output()
+        .expect("runs limms");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn export_command_writes_csv_and_json() {
+    let dir = temp_dir("export-cli");
+    let (code, stdout, stderr) = limms(&[
+        "export",
+        FIXTURE,
+        "--rate",
+        "50",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        stdout.contains("unit0.csv") && stdout.contains("trajectory.json"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("joint speeds") && stdout.contains("limit 2 rad/s"),
+        "{stdout}"
+    );
+    let csv = std::fs::read_to_string(dir.join("unit0.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines[0], CSV_HEADER);
+    assert_eq!(lines.len(), 1 + 151, "3 s at 50 Hz: 151 rows");
+    let cols = CSV_HEADER.split(',').count();
+    assert_eq!(cols, 20);
+    for l in &lines[1..] {
+        let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+        assert_eq!(v.len(), cols);
+        assert!(v.iter().all(|x| x.is_finite()));
+    }
+    assert!(lines[2].starts_with("0.020000000,"), "{}", lines[2]);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("trajectory.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["version"], 1);
+    assert_eq!(json["rate"], 50.0);
+    assert_eq!(json["units"][0]["samples"].as_array().unwrap().len(), 151);
+    assert_eq!(json["units"][0]["latch_events"][0]["event"], "latch");
+    assert_eq!(
+        json["units"][0]["latch_events"][0]["target"]["kind"],
+        "wall_anchor"
+    );
+    // No temporary files left behind.
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(names.iter().all(|n| !n.contains(".tmp")), "{names:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn export_command_rejects_bad_input() {
+    let dir = temp_dir("export-bad");
+    for rate in ["0", "-5", "NaN", "inf", "1e9"] {
+        let (code, stdout, stderr) = limms(&[
+            "export",
+            FIXTURE,
+            "--rate",
+            rate,
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 2, "rate {rate}: {stderr}");
+        assert!(
+            stderr.contains("--rate") && stderr.contains("≤ 10000"),
+            "{stderr}"
+        );
+        assert!(stdout.is_empty());
+    }
+    let (code, _, stderr) = limms(&["export", FIXTURE, "--rate", "fast"]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(
+        std::fs::read_dir(&dir).unwrap().next().is_none(),
+        "nothing written"
+    );
+
+    let missing = dir.join("missing.json");
+    let (code, _, stderr) = limms(&["export", missing.to_str().unwrap(), "--rate", "10"]);
+    assert_eq!(code, 6, "{stderr}");
+    assert!(stderr.contains("missing.json"), "{stderr}");
+
+    let garbage = dir.join("garbage.json");
+    std::fs::write(&garbage, "{ not json").unwrap();
+    let (code, _, stderr) = limms(&["export", garbage.to_str().unwrap(), "--rate", "10"]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("garbage.json"), "{stderr}");
+
+    let mut p = fixture();
+    p.steps[3].units[0].frames.truncate(5);
+    let broken = dir.join("broken.json");
+    limms::output::write_plan(&broken, &p).unwrap();
+    let (code, _, stderr) = limms(&["export", broken.to_str().unwrap(), "--rate", "10"]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(
+        stderr.contains("broken.json") && stderr.contains("well-formed"),
+        "{stderr}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn library_errors_instead_of_panicking_on_unreadable_knots() {
+    let mut p = fixture();
+    p.steps[4].units[0].frames.pop();
+    assert!(unit_motion(&p, 0).is_err());
+    assert!(Trajectory::from_plan(&p, 10.0).is_err());
+    assert!(limms::check::check_plan(&p, 1e-6).executability.is_none());
+    let mut p = fixture();
+    p.steps[6].time = p.steps[5].time;
+    assert!(Trajectory::from_plan(&p, 10.0).is_err());
+}
