@@ -475,6 +475,11 @@ fn plan_outcome(text: &str) -> Result<Option<bool>, TestCaseError> {
     let _ = limms::output::viewer::viewer_html(&plan);
     let _ = limms::output::plots::convergence_svg(&plan, std::path::Path::new("fuzz.svg"));
     let _ = limms::output::plots::force_series(&plan);
+    // Nor what `limms export` builds (joint angles, torques, the sampled
+    // trajectory); the checker's executability section is called directly
+    // here, without the checker's panic guard.
+    let _ = limms::check::executability(&plan, 1e-6);
+    let _ = limms::motion::Trajectory::from_plan(&plan, 10.0);
     let report = check_plan(&plan, 1e-6);
     for f in &report.families {
         prop_assert!(

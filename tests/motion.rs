@@ -8,9 +8,8 @@
 mod common;
 
 use std::f64::consts::PI;
-use std::process::Command;
 
-use common::{fixture, temp_dir, FIXTURE};
+use common::{fixture, limms, temp_dir, FIXTURE};
 use limms::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
 use limms::motion::rotation::{from_quaternion, mul, transpose, Axis, IDENTITY};
 use limms::motion::trajectory::{latch_events, Hermite, LatchAction, LatchTarget, CSV_HEADER};
@@ -354,39 +353,26 @@ fn static_torque_of_a_horizontal_arm_by_hand() {
             .sum();
         (grav + 5.0 * (box_at - s[k])).abs()
     };
-    let step = horizontal_arm(EndName::Base);
-    assert_eq!(supports(&step)[0].kind, SupportKind::Anchor);
-    let tau = joint_torques(&robot, 9.81, &step)[0];
-    assert!(
-        (tau[1] - 19.613013787829615).abs() < 1e-9,
-        "τ₂ = {}",
-        tau[1]
-    );
-    for k in 2..=5 {
-        assert!(
-            (tau[k - 1] - by_hand(k, k..7, 0.986)).abs() < 1e-9,
-            "joint {k}: {}",
-            tau[k - 1]
-        );
-    }
-    // Twists about the horizontal link axis carry no gravity moment here.
-    assert!(tau[0].abs() < 1e-12 && tau[5].abs() < 1e-12);
-
-    // The same pose held from the tip: joint 2 carries only links 0–1 and
-    // the box's reaction at the base: |Σ_{j<2} m_j g (mid_j − 0.124) + 5 · (0 − 0.124)| = 0.9367 N·m.
-    let step = horizontal_arm(EndName::Tip);
-    assert_eq!(supports(&step)[0].end, limms::model::End::Tip);
-    let tau = joint_torques(&robot, 9.81, &step)[0];
-    assert!(
-        (tau[1] - 0.9366691878296145).abs() < 1e-9,
-        "τ₂ = {}",
-        tau[1]
-    );
-    for k in 2..=5 {
-        assert!(
-            (tau[k - 1] - by_hand(k, 0..k, 0.0)).abs() < 1e-9,
-            "joint {k}"
-        );
+    // Held from the tip instead, joint 2 carries only links 0–1 and the
+    // box's reaction at the base: |Σ_{j<2} m_j g (mid_j − 0.124) + 5 · (0 −
+    // 0.124)| = 0.9367 N·m.
+    type Beyond = fn(usize) -> std::ops::Range<usize>;
+    let cases: [(EndName, f64, Beyond, f64); 2] = [
+        (EndName::Base, 19.613013787829615, |k| k..7, 0.986),
+        (EndName::Tip, 0.9366691878296145, |k| 0..k, 0.0),
+    ];
+    for (wall, tau2, beyond, box_at) in cases {
+        let step = horizontal_arm(wall);
+        let sup = supports(&step)[0];
+        assert_eq!((sup.end, sup.kind), (wall.into(), SupportKind::Anchor));
+        let tau = joint_torques(&robot, 9.81, &step)[0];
+        assert!((tau[1] - tau2).abs() < 1e-9, "{wall:?}: τ₂ = {}", tau[1]);
+        for k in 2..=5 {
+            let expect = by_hand(k, beyond(k), box_at);
+            assert!((tau[k - 1] - expect).abs() < 1e-9, "{wall:?} joint {k}");
+        }
+        // Twists about the horizontal link axis carry no gravity moment here.
+        assert!(tau[0].abs() < 1e-12 && tau[5].abs() < 1e-12);
     }
 }
 
@@ -560,18 +546,6 @@ fn latch_events_follow_the_connections() {
     }
 }
 
-fn limms(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_limms"))
-        .args(args)
-        .output()
-        .expect("runs limms");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
 #[test]
 fn export_command_writes_csv_and_json() {
     let dir = temp_dir("export-cli");
@@ -684,4 +658,30 @@ fn library_errors_instead_of_panicking_on_unreadable_knots() {
     let mut p = fixture();
     p.steps[6].time = p.steps[5].time;
     assert!(Trajectory::from_plan(&p, 10.0).is_err());
+}
+
+#[test]
+fn link_masses_are_validated() {
+    let base = limms::scenario::builtin("throwing").unwrap().toml;
+    let with = |masses: &str| {
+        let text = format!("{base}\n[robot]\nlink_masses = {masses}\n");
+        limms::scenario::Scenario::from_toml(&text, "masses.toml")
+    };
+    let ok = with("[0.2, 0.3, 1.4, 0.3, 1.4, 0.3, 0.2]").unwrap();
+    assert_eq!(ok.robot.link_mass(2), 1.4);
+    let e = with("[1.0, 2.0]").unwrap_err().to_string();
+    assert!(
+        e.contains("robot.link_masses") && e.contains("7 link masses"),
+        "{e}"
+    );
+    let e = with("[0.2, 0.3, 1.4, -0.3, 1.4, 0.3, 0.2]")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("robot.link_masses[3]") && e.contains("≥ 0"),
+        "{e}"
+    );
+    // Absent, the length share of the 4.14 kg unit: m_2 = 4.14 · 0.33 / 0.986.
+    let share = Robot::default().link_mass(2);
+    assert!((share - 4.14 * 0.33 / 0.986).abs() < 1e-12);
 }

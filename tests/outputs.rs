@@ -6,9 +6,8 @@
 mod common;
 
 use std::path::Path;
-use std::process::Command;
 
-use common::{decode_png, fixture, std_dev, temp_dir, FIXTURE};
+use common::{decode_png, fixture, limms, std_dev, temp_dir, FIXTURE};
 use limms::output::plots::{convergence_series, force_series, CONVERGENCE_SIZE, FORCES_SIZE};
 
 #[test]
@@ -149,18 +148,6 @@ fn viewer_is_one_offline_page_with_the_plan() {
     // Exactly the three script elements of the template.
     assert_eq!(html.matches("<script").count(), 3);
     assert_eq!(html.matches("</script>").count(), 3);
-}
-
-fn limms(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_limms"))
-        .args(args)
-        .output()
-        .expect("runs limms");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 #[test]

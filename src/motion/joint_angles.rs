@@ -11,7 +11,7 @@
 //! frame carries link 6's orientation, R₇ = R₆ (docs/plan-format.md).
 
 use crate::check::v3::{add, dist, max_abs_diff, scale, V3};
-use crate::formulation::{EndName, Target};
+use crate::formulation::Target;
 use crate::model::{joint_is_twist, End, FRAMES, LINKS};
 use crate::output::plan::{Frame, Plan, UnitState};
 use crate::scenario::Robot;
@@ -43,9 +43,25 @@ pub fn joint_axis(robot: &Robot, k: usize) -> Axis {
     }
 }
 
+/// `Ok` when the robot has the shape the motion code indexes: 7 link
+/// lengths, 6 joint axes and, if given, 7 link masses (always so for a
+/// validated scenario; a plan's embedded one may not be).
+pub fn check_robot_shape(robot: &Robot) -> Result<()> {
+    let masses = robot.link_masses.as_ref().map_or(LINKS, Vec::len);
+    if robot.link_lengths.len() == LINKS && robot.joint_axes.len() == JOINTS && masses == LINKS {
+        Ok(())
+    } else {
+        Err(Error::Plan(format!(
+            "the robot needs {LINKS} link lengths, {JOINTS} joint axes and {LINKS} link masses              (if given); it has {}, {} and {masses}",
+            robot.link_lengths.len(),
+            robot.joint_axes.len()
+        )))
+    }
+}
+
 /// Forward kinematics: the 8 frames of a unit with base frame `base` and
 /// joint angles θ (R_k = R_{k−1}·Rot(a_k, θ_k), p_{j+1} = p_j + ℓ_j·x_j,
-/// R₇ = R₆).
+/// R₇ = R₆). The robot must pass [`check_robot_shape`].
 pub fn forward_kinematics(robot: &Robot, base: &Pose, angles: &Angles) -> Vec<Frame> {
     let mut rot = [base.rotation; FRAMES];
     for k in 1..=JOINTS {
@@ -93,8 +109,10 @@ pub struct KnotAngles {
     pub residual: f64,
 }
 
-/// Recovers θ₁…θ₆ from a unit's 8 frames. Errors when there are not 8.
+/// Recovers θ₁…θ₆ from a unit's 8 frames. Errors when there are not 8 or
+/// the robot is malformed ([`check_robot_shape`]).
 pub fn recover_joint_angles(robot: &Robot, frames: &[Frame]) -> Result<KnotAngles> {
+    check_robot_shape(robot)?;
     if frames.len() != FRAMES {
         return Err(Error::Plan(format!(
             "a unit has {} frames, expected {FRAMES}",
@@ -138,11 +156,7 @@ pub struct UnitMotion {
 /// The fixed-orientation target an end is latched to at a knot (wall
 /// anchors and box faces: boxes never rotate), if any.
 fn fixed_latch(unit: &UnitState, end: End) -> Option<&Target> {
-    let name = EndName::from(end);
-    unit.connections
-        .iter()
-        .find(|c| c.end == name)
-        .map(|c| &c.to)
+    unit.connection(end)
         .filter(|t| !matches!(t, Target::Unit { .. }))
 }
 
@@ -162,6 +176,7 @@ fn fixed_latch(unit: &UnitState, end: End) -> Option<&Target> {
 /// plan's by a rotation about their own x axis only.
 pub fn unit_motion(plan: &Plan, l: usize) -> Result<UnitMotion> {
     let robot = &plan.scenario.robot;
+    check_robot_shape(robot)?;
     let twist_base = joint_is_twist(robot, 1);
     let twist_tip = joint_is_twist(robot, JOINTS);
     let mut motion = UnitMotion {

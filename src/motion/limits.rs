@@ -19,12 +19,12 @@
 //! outwards); an end latched to a box (the unit hangs from it); the base.
 
 use crate::check::v3::{add, cross, dot, neg, scale, sub, V3};
-use crate::formulation::{EndName, Target};
+use crate::formulation::Target;
 use crate::model::{End, FRAMES, LINKS};
 use crate::output::plan::{Step, UnitState};
 use crate::scenario::Robot;
 
-use super::joint_angles::{joint_axis, UnitMotion, JOINTS};
+use super::joint_angles::{check_robot_shape, joint_axis, UnitMotion, JOINTS};
 use super::rotation::axis_of;
 
 /// Why an end is a unit's supported end.
@@ -51,14 +51,6 @@ pub struct Support {
     pub kind: SupportKind,
 }
 
-fn connection(unit: &UnitState, end: End) -> Option<&Target> {
-    let name = EndName::from(end);
-    unit.connections
-        .iter()
-        .find(|c| c.end == name)
-        .map(|c| &c.to)
-}
-
 /// The supported end of every unit at a knot (rules in the module doc).
 pub fn supports(step: &Step) -> Vec<Support> {
     let n = step.units.len();
@@ -66,7 +58,7 @@ pub fn supports(step: &Step) -> Vec<Support> {
     let direct = |u: &UnitState, pick: &dyn Fn(&Target) -> bool| {
         End::BOTH
             .into_iter()
-            .find(|e| connection(u, *e).is_some_and(pick))
+            .find(|e| u.connection(*e).is_some_and(pick))
     };
     for (l, u) in step.units.iter().enumerate() {
         if let Some(end) = direct(u, &|t| matches!(t, Target::WallAnchor { .. })) {
@@ -102,7 +94,7 @@ pub fn supports(step: &Step) -> Vec<Support> {
                     continue;
                 }
                 for end in End::BOTH {
-                    if let Some(Target::Unit { unit, .. }) = connection(u, end) {
+                    if let Some(Target::Unit { unit, .. }) = u.connection(end) {
                         if out.get(*unit).is_some_and(Option::is_some) {
                             out[l] = Some(Support {
                                 end,
@@ -164,7 +156,7 @@ impl Statics<'_> {
             });
         }
         let far = s.end.other();
-        match connection(unit, far) {
+        match unit.connection(far) {
             Some(Target::BoxAnchor {
                 box_index, face, ..
             }) => {
@@ -192,8 +184,12 @@ impl Statics<'_> {
 }
 
 /// τ_k = |a_k · M_k| of the six joints of every unit at a knot, N·m, in
-/// unit order (see the module doc); zeros for a malformed unit.
+/// unit order (see the module doc); zeros for a malformed unit, and for
+/// every unit of a malformed robot ([`check_robot_shape`]).
 pub fn joint_torques(robot: &Robot, gravity: f64, step: &Step) -> Vec<[f64; JOINTS]> {
+    if check_robot_shape(robot).is_err() {
+        return vec![[0.0; JOINTS]; step.units.len()];
+    }
     let statics = Statics {
         robot,
         gravity,

@@ -270,10 +270,7 @@ fn target(plan: &Plan, to: &Target) -> LatchTarget {
 
 /// The latch events of unit `l`, from the plan's connections knot by knot.
 pub fn latch_events(plan: &Plan, l: usize) -> Vec<LatchEvent> {
-    let conn = |u: Option<&UnitState>, end: End| {
-        u.and_then(|u| u.connections.iter().find(|c| c.end == end.into()))
-            .map(|c| c.to)
-    };
+    let conn = |u: Option<&UnitState>, end: End| u.and_then(|u| u.connection(end)).copied();
     let mut events = Vec::new();
     for (t, step) in plan.steps.iter().enumerate() {
         let before = t.checked_sub(1).and_then(|p| plan.steps[p].units.get(l));

@@ -83,6 +83,17 @@ pub struct UnitState {
     pub ground_contact: Vec<EndName>,
 }
 
+impl UnitState {
+    /// What `end` is latched to, if anything (the first connection of that end).
+    pub fn connection(&self, end: impl Into<EndName>) -> Option<&Target> {
+        let end = end.into();
+        self.connections
+            .iter()
+            .find(|c| c.end == end)
+            .map(|c| &c.to)
+    }
+}
+
 /// A frame: origin and orientation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

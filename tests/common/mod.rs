@@ -1,4 +1,5 @@
-//! Helpers shared by the output tests (`tests/outputs.rs`, `tests/browser.rs`).
+//! Helpers shared by the output tests (`tests/outputs.rs`, `tests/browser.rs`,
+//! `tests/motion.rs`).
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
@@ -23,6 +24,19 @@ pub fn temp_dir(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("temp dir");
     dir
+}
+
+/// Runs the `limms` binary: (exit code, stdout, stderr).
+pub fn limms(args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_limms"))
+        .args(args)
+        .output()
+        .expect("runs limms");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 /// Decodes an 8-bit RGB or RGBA PNG: (width, height, luminance per pixel).
