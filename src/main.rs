@@ -336,6 +336,19 @@ fn print_summary(p: &Plan) {
         p.check.max_violation,
         p.check.tolerance
     );
+    if let Some(e) = &p.check.executability {
+        let max = |f: fn(&limms::output::plan::JointExtremes) -> f64| {
+            e.joints.iter().map(f).fold(0.0, f64::max)
+        };
+        println!(
+            "  executability        joint speed max {:.3} rad/s (limit {}), joint torque max {:.3} N·m (limit {}): {} (reported, not enforced)",
+            max(|j| j.max_speed),
+            e.joint_speed_limit,
+            max(|j| j.max_torque),
+            e.joint_torque_limit,
+            if e.within_limits { "within" } else { "EXCEEDED" }
+        );
+    }
 }
 
 fn run_check(path: &Path, scenario: Option<&str>, tolerance: f64) -> ExitCode {

@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
-use crate::check::v3::V3;
+use crate::check::v3::{g, V3};
 use crate::formulation::{ContactKind, EndName, Target};
 use crate::model::{End, FACE_NAMES};
 use crate::output::plan::{Plan, UnitState};
@@ -228,7 +228,8 @@ pub fn validate_rate(rate: f64, duration: f64) -> Result<()> {
             rate,
             format!(
                 "a sample rate in Hz, > 0 and ≤ {MAX_RATE} (and at most {MAX_SAMPLES:e} samples: \
-                 this plan lasts {duration} s)"
+                 this plan lasts {} s)",
+                g(duration)
             ),
         ));
     }
