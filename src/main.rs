@@ -371,13 +371,7 @@ fn run_check(path: &Path, scenario: Option<&str>, tolerance: f64) -> ExitCode {
     }
     let report = limms::check::check_plan(&p, tolerance);
     for f in &report.families {
-        println!(
-            "{:<12} {:<6} worst {:.3e}  {}",
-            f.family,
-            if f.passed { "ok" } else { "FAIL" },
-            f.max_violation,
-            f.worst
-        );
+        print_family(f, "FAIL", "worst");
     }
     println!(
         "{} (max violation {:.3e}, tolerance {:.0e})",
@@ -413,16 +407,22 @@ fn read_well_formed(path: &Path) -> limms::Result<Plan> {
     Ok(p)
 }
 
+/// One line of `limms check`: family, verdict (`bad` when it fails), the
+/// number (`what`: worst violation or excess) and where.
+fn print_family(f: &limms::output::plan::FamilyCheck, bad: &str, what: &str) {
+    println!(
+        "{:<12} {:<6} {what} {:.3e}  {}",
+        f.family,
+        if f.passed { "ok" } else { bad },
+        f.max_violation,
+        f.worst
+    );
+}
+
 fn print_executability(e: &limms::output::plan::ExecutabilityReport) {
     println!("executability (reported, not counted in the verdict):");
     for f in &e.families {
-        println!(
-            "{:<12} {:<6} excess {:.3e}  {}",
-            f.family,
-            if f.passed { "ok" } else { "OVER" },
-            f.max_violation,
-            f.worst
-        );
+        print_family(f, "OVER", "excess");
     }
     for j in &e.joints {
         let at = |k: Option<usize>| k.map_or("-".to_string(), |k| k.to_string());

@@ -10,6 +10,28 @@ use crate::output::plan::{ExecutabilityReport, JointExtremes, Plan};
 /// Names of the executability families, in report order.
 pub const EXECUTABILITY_FAMILIES: [&str; 2] = ["joint_speed", "joint_torque"];
 
+fn nan_as_inf(v: f64) -> f64 {
+    if v.is_nan() {
+        f64::INFINITY
+    } else {
+        v
+    }
+}
+
+/// The largest value of a series and its index (0 and `None` when empty).
+fn peak(values: &[f64]) -> (f64, Option<usize>) {
+    values
+        .iter()
+        .enumerate()
+        .fold((0.0, None), |best, (i, &v)| {
+            if best.1.is_none() || v > best.0 {
+                (v, Some(i))
+            } else {
+                best
+            }
+        })
+}
+
 /// The executability section of a plan, or `None` when its frames cannot be
 /// read (the `structure` family says why).
 pub fn executability(plan: &Plan, tolerance: f64) -> Option<ExecutabilityReport> {
@@ -36,31 +58,29 @@ pub fn executability(plan: &Plan, tolerance: f64) -> Option<ExecutabilityReport>
                 max_torque: 0.0,
                 torque_knot: None,
             };
-            for (t, wt) in w.iter().enumerate() {
-                let v = if wt[k].is_nan() { f64::INFINITY } else { wt[k] };
-                if e.speed_step.is_none() || v > e.max_speed {
-                    (e.max_speed, e.speed_step) = (v, Some(t));
-                }
+            let speeds: Vec<f64> = w.iter().map(|wt| nan_as_inf(wt[k])).collect();
+            (e.max_speed, e.speed_step) = peak(&speeds);
+            for (t, &v) in speeds.iter().enumerate() {
                 speed.add(v - w_lim, || {
+                    let j = k + 1;
                     format!(
-                        "unit {l}, joint {}, knots {t}→{}: {} rad/s (limit {} rad/s)",
-                        k + 1,
+                        "unit {l}, joint {j}, knots {t}→{}: {} rad/s (limit {} rad/s)",
                         t + 1,
                         g(v),
                         g(w_lim)
                     )
                 });
             }
-            for (t, tau) in torques.iter().enumerate() {
-                let v = tau.get(l).map_or(0.0, |x| x[k]);
-                let v = if v.is_nan() { f64::INFINITY } else { v };
-                if e.torque_knot.is_none() || v > e.max_torque {
-                    (e.max_torque, e.torque_knot) = (v, Some(t));
-                }
+            let taus: Vec<f64> = torques
+                .iter()
+                .map(|tau| nan_as_inf(tau.get(l).map_or(0.0, |x| x[k])))
+                .collect();
+            (e.max_torque, e.torque_knot) = peak(&taus);
+            for (t, &v) in taus.iter().enumerate() {
                 torque.add(v - t_lim, || {
+                    let j = k + 1;
                     format!(
-                        "knot {t}, unit {l}, joint {}: {} N·m (limit {} N·m)",
-                        k + 1,
+                        "knot {t}, unit {l}, joint {j}: {} N·m (limit {} N·m)",
                         g(v),
                         g(t_lim)
                     )
