@@ -15,6 +15,7 @@ pub mod compare;
 pub mod error;
 pub mod formulation;
 pub mod model;
+pub mod motion;
 pub mod output;
 pub mod planner;
 pub mod polish;
