@@ -45,6 +45,10 @@ pub struct AdmmSettings {
     /// k the pre-checks allow, then k + 1, … until one has a solution; that
     /// plan, extra units idle, starts the full MIP.
     pub grow_team: bool,
+    /// Start every MIP solve after the first from the previous iterate
+    /// (default true). `false` makes each iteration search from scratch,
+    /// as the paper's runs did.
+    pub warm_start: bool,
     /// When the MIP step may change the modes (default
     /// [`ModeSearch::WhenStalled`] with 10 %).
     pub mode_search: ModeSearch,
@@ -100,6 +104,7 @@ impl Default for AdmmSettings {
                 ..MipSettings::default()
             },
             grow_team: true,
+            warm_start: true,
             mode_search: ModeSearch::WhenStalled { stall: 0.1 },
             nlp: NlpSettings {
                 time_limit: 30.0,
@@ -641,6 +646,9 @@ pub fn run(
         first_seconds = seconds;
     }
     for it in 0..settings.iterations.max(1) {
+        if !settings.warm_start {
+            start = None;
+        }
         // MIP step: minimise f_obj + W·|var1 − var2 + w|₁.
         for i in 0..entries.len() {
             let c = nlp_scaled[i] - dual[i];
@@ -687,7 +695,9 @@ pub fn run(
         let mut sol = if search {
             mip_backend.solve(&mip.model, start.as_deref(), &settings.mip)
         } else {
-            let held = start.as_deref().expect("iteration 0 always searches");
+            let held = start
+                .as_deref()
+                .expect("set by the first-solution search above");
             mip_backend.solve(&fixed_modes(&mip.model, held), Some(held), &settings.mip)
         };
         sol.seconds += std::mem::take(&mut first_seconds);

@@ -159,6 +159,30 @@ pub struct Comparison {
     pub variants: Vec<VariantResult>,
 }
 
+/// How a planning run ended: its status, the one-line reason when it is not
+/// feasible, and the plan when one was made.
+pub fn outcome(result: Result<Plan>) -> (VariantStatus, Option<String>, Option<Plan>) {
+    match result {
+        Ok(p) => {
+            if !p.complete {
+                (VariantStatus::Interrupted, None, Some(p))
+            } else if !p.check.passed {
+                let worst = p.check.families.iter().find(|f| !f.passed);
+                let why = format!(
+                    "max violation {:.3e}{}",
+                    p.check.max_violation,
+                    worst.map_or_else(String::new, |f| format!(" ({}: {})", f.family, f.worst))
+                );
+                (VariantStatus::CheckFailed, Some(why), Some(p))
+            } else {
+                (VariantStatus::Feasible, None, Some(p))
+            }
+        }
+        Err(Error::Infeasible(why)) => (VariantStatus::Infeasible, Some(why.to_string()), None),
+        Err(e) => (VariantStatus::SolverFailure, Some(e.to_string()), None),
+    }
+}
+
 /// The modes a plan uses and its final goal distance.
 fn summarize(s: &Scenario, p: &Plan, r: &mut VariantResult) {
     let world = World::new(s);
@@ -236,29 +260,11 @@ pub fn compare(
             box_modes: BTreeMap::new(),
             unit_modes: BTreeMap::new(),
         };
-        match result {
-            Ok(p) => {
-                summarize(sv, &p, &mut r);
-                if !p.complete {
-                    r.status = VariantStatus::Interrupted;
-                } else if !p.check.passed {
-                    r.status = VariantStatus::CheckFailed;
-                    let worst = p.check.families.iter().find(|f| !f.passed);
-                    r.reason = Some(format!(
-                        "max violation {:.3e}{}",
-                        p.check.max_violation,
-                        worst.map_or_else(String::new, |f| format!(" ({}: {})", f.family, f.worst))
-                    ));
-                }
-            }
-            Err(Error::Infeasible(why)) => {
-                r.status = VariantStatus::Infeasible;
-                r.reason = Some(why.to_string());
-            }
-            Err(e) => {
-                r.status = VariantStatus::SolverFailure;
-                r.reason = Some(e.to_string());
-            }
+        let (status, reason, made) = outcome(result);
+        r.status = status;
+        r.reason = reason;
+        if let Some(p) = made {
+            summarize(sv, &p, &mut r);
         }
         r.seconds = clock.elapsed().as_secs_f64();
         out.variants.push(r);
@@ -306,11 +312,11 @@ impl std::fmt::Display for Comparison {
             "goal distance",
             "modes used",
         ];
-        let rows: Vec<[String; 6]> = self
+        let rows: Vec<Vec<String>> = self
             .variants
             .iter()
             .map(|r| {
-                [
+                vec![
                     if r.variant.trim().is_empty() {
                         "(as written)".to_string()
                     } else {
@@ -325,31 +331,8 @@ impl std::fmt::Display for Comparison {
                 ]
             })
             .collect();
-        let width: Vec<usize> = (0..header.len())
-            .map(|c| {
-                rows.iter()
-                    .map(|r| r[c].chars().count())
-                    .chain([header[c].chars().count()])
-                    .max()
-                    .unwrap_or(0)
-            })
-            .collect();
-        let line = |f: &mut std::fmt::Formatter<'_>, cells: &[&str]| {
-            let parts: Vec<String> = cells
-                .iter()
-                .zip(&width)
-                .map(|(c, &w)| format!("{c}{}", " ".repeat(w.saturating_sub(c.chars().count()))))
-                .collect();
-            writeln!(f, "{}", parts.join(" | ").trim_end())
-        };
         writeln!(f, "scenario `{}`", self.scenario)?;
-        line(f, &header[..])?;
-        let rule: Vec<String> = width.iter().map(|&w| "-".repeat(w)).collect();
-        writeln!(f, "{}", rule.join("-|-"))?;
-        for r in &rows {
-            let cells: Vec<&str> = r.iter().map(String::as_str).collect();
-            line(f, &cells)?;
-        }
+        write!(f, "{}", crate::output::table::render(&header, &rows))?;
         for (i, r) in self.variants.iter().enumerate() {
             if let Some(why) = &r.reason {
                 writeln!(f, "variant {}: {why}", i + 1)?;

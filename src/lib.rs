@@ -10,6 +10,7 @@
 extern crate cbc_src;
 
 pub mod admm;
+pub mod bench;
 pub mod check;
 pub mod compare;
 pub mod error;

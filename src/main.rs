@@ -10,6 +10,7 @@ use std::sync::Arc;
 use clap::{Parser, Subcommand};
 
 use limms::admm::ModeSearch;
+use limms::bench::{bench, BenchConfig};
 use limms::compare::{compare, Variant};
 use limms::output::plan::Plan;
 use limms::planner::{plan, PlanSettings};
@@ -74,6 +75,24 @@ enum Command {
         #[command(flatten)]
         settings: SettingsArgs,
         /// Also write the comparison as JSON to this file.
+        #[arg(long)]
+        json: Option<PathBuf>,
+    },
+    /// Plan scenarios and print the paper's Table III figures (median over
+    /// repeats); with `--compare paper`, also a paper-like configuration and
+    /// the time ratio.
+    Bench {
+        /// Built-in scenario names or TOML paths (default: every built-in).
+        scenarios: Vec<String>,
+        /// Runs per scenario and configuration.
+        #[arg(long, default_value_t = 1)]
+        repeat: usize,
+        /// Also run this configuration and print paper / limms time ratios.
+        #[arg(long, value_enum)]
+        compare: Option<CompareArg>,
+        #[command(flatten)]
+        settings: SettingsArgs,
+        /// Also write every run and the medians as JSON to this file.
         #[arg(long)]
         json: Option<PathBuf>,
     },
@@ -203,6 +222,11 @@ enum MipArg {
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
+enum CompareArg {
+    Paper,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
 enum ModesArg {
     WhenStalled,
     EveryIteration,
@@ -257,6 +281,13 @@ fn main() -> ExitCode {
             settings,
             json,
         } => run_compare(&scenario, &variants, &settings, json.as_deref()),
+        Command::Bench {
+            scenarios,
+            repeat,
+            compare,
+            settings,
+            json,
+        } => run_bench(&scenarios, repeat, compare, &settings, json.as_deref()),
         Command::Render { plan, out } => run_render(&plan, out),
         Command::Export { plan, rate, out } => run_export(&plan, rate, out),
         Command::ExportMip { scenario, file } => {
@@ -403,8 +434,14 @@ fn run_compare(
         Err(e) => return fail(e),
     };
     print!("{table}");
+    report_end(&table, json, &stop)
+}
+
+/// Writes `report` as JSON to `json` (if given) and returns the exit code:
+/// interrupted when Ctrl-C stopped the run early.
+fn report_end(report: &impl serde::Serialize, json: Option<&Path>, stop: &AtomicBool) -> ExitCode {
     if let Some(path) = json {
-        let text = serde_json::to_string_pretty(&table).unwrap_or_default();
+        let text = serde_json::to_string_pretty(report).unwrap_or_default();
         if let Err(e) = limms::output::write_atomic(path, text.as_bytes()) {
             return fail(e);
         }
@@ -414,6 +451,57 @@ fn run_compare(
         return ExitCode::from(exit::INTERRUPTED);
     }
     ExitCode::SUCCESS
+}
+
+fn run_bench(
+    names: &[String],
+    repeat: usize,
+    compare: Option<CompareArg>,
+    settings: &SettingsArgs,
+    json: Option<&Path>,
+) -> ExitCode {
+    if repeat == 0 {
+        return fail(Error::invalid(
+            "command line",
+            "--repeat",
+            0,
+            "an integer ≥ 1",
+        ));
+    }
+    let names: Vec<String> = if names.is_empty() {
+        builtin_names().iter().map(|n| n.to_string()).collect()
+    } else {
+        names.to_vec()
+    };
+    let scenarios: Result<Vec<Scenario>, Error> = names.iter().map(|n| Scenario::load(n)).collect();
+    let (scenarios, settings) = match (scenarios, settings.plan_settings()) {
+        (Ok(s), Ok(p)) => (s, p),
+        (Err(e), _) | (_, Err(e)) => return fail(e),
+    };
+    let mut configs = vec![BenchConfig::Limms];
+    if let Some(CompareArg::Paper) = compare {
+        configs.push(BenchConfig::Paper);
+    }
+    let stop = stop_on_ctrl_c();
+    let mut reporter = Reporter::new(Output::Human);
+    let mut current = (String::new(), BenchConfig::Limms, usize::MAX);
+    let report = bench(
+        &scenarios,
+        &configs,
+        repeat,
+        &settings,
+        &stop,
+        &mut |name, c, k, e| {
+            if (name, c, k) != (current.0.as_str(), current.1, current.2) {
+                current = (name.to_string(), c, k);
+                reporter.line(&format!("bench: `{name}` ({}, run {})", c.name(), k + 1));
+            }
+            reporter.progress(e)
+        },
+    );
+    reporter.finish();
+    print!("{report}");
+    report_end(&report, json, &stop)
 }
 
 fn print_summary(p: &Plan) {

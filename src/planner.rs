@@ -67,8 +67,10 @@ pub fn plan(
     // feasible plan, otherwise keep the one that came closest.
     let mut best: Option<(AdmmOutcome, PolishOutcome)> = None;
     let worst = |p: &PolishOutcome| p.violation_after.iter().cloned().fold(0.0, f64::max);
+    let mut polish_seconds = 0.0;
     let mut on_iterate = |o: &AdmmOutcome| {
         let pol = polish::polish(s, &world, o, &nlp_backend, &settings.polish);
+        polish_seconds += pol.seconds;
         let feasible = pol.failed_knot.is_none() && worst(&pol) <= settings.check_tolerance;
         if best.as_ref().is_none_or(|(_, b)| worst(&pol) <= worst(b)) {
             best = Some((o.clone(), pol));
@@ -113,7 +115,7 @@ pub fn plan(
         nlp_inequalities: pol.size.2,
         mip_seconds: outcome.mip_seconds,
         nlp_seconds: outcome.nlp_seconds,
-        polish_seconds: pol.seconds,
+        polish_seconds,
         total_seconds: clock.elapsed().as_secs_f64(),
     };
     plan.check = crate::check::check_plan(&plan, settings.check_tolerance);

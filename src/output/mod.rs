@@ -3,6 +3,7 @@
 
 pub mod plan;
 pub mod plots;
+pub mod table;
 pub mod viewer;
 
 use std::path::{Path, PathBuf};

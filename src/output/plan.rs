@@ -186,7 +186,7 @@ pub struct Stats {
     pub mip_seconds: f64,
     /// Total per-knot NLP seconds.
     pub nlp_seconds: f64,
-    /// Polish seconds.
+    /// Seconds of every polish attempt (each ADMM iterate is polished until one passes).
     pub polish_seconds: f64,
     /// End-to-end seconds.
     pub total_seconds: f64,
