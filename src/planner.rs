@@ -14,7 +14,7 @@ use crate::output::plan::{
     AdmmSection, BoxState, Connection, ContactForce, Frame, Plan, PolishSection, Stats, Step,
     UnitState, SCHEMA_VERSION,
 };
-use crate::polish::{self, PolishOutcome};
+use crate::polish::{self, PolishOutcome, PolishScope};
 use crate::scenario::{ResolvedRule, RuleKind, Scenario};
 use crate::solve::{MipBackend, MipSettings, MipSolverChoice, MipStatus, NlpSettings};
 use crate::Result;
@@ -63,16 +63,29 @@ pub fn plan(
     );
     let mip_backend = settings.mip_solver.backend();
     let nlp_backend = crate::solve::ripopt::Ripopt;
-    // Polish every ADMM iterate; stop at the first one that polishes to a
-    // feasible plan, otherwise keep the one that came closest.
+    // Try to polish every ADMM iterate, up to its first knot that stays
+    // infeasible; stop at the first one that polishes to a feasible plan.
+    // Otherwise the iterate that got furthest (ties: the smaller violation,
+    // then the later iterate) is polished over all knots as the best effort.
     let mut best: Option<(AdmmOutcome, PolishOutcome)> = None;
     let worst = |p: &PolishOutcome| p.violation_after.iter().cloned().fold(0.0, f64::max);
+    let reach = |p: &PolishOutcome| p.failed_knot.unwrap_or(usize::MAX);
     let mut polish_seconds = 0.0;
     let mut on_iterate = |o: &AdmmOutcome| {
-        let pol = polish::polish(s, &world, o, &nlp_backend, &settings.polish);
+        let pol = polish::polish(
+            s,
+            &world,
+            o,
+            &nlp_backend,
+            &settings.polish,
+            PolishScope::UntilFirstFailure,
+        );
         polish_seconds += pol.seconds;
         let feasible = pol.failed_knot.is_none() && worst(&pol) <= settings.check_tolerance;
-        if best.as_ref().is_none_or(|(_, b)| worst(&pol) <= worst(b)) {
+        let better = best
+            .as_ref()
+            .is_none_or(|(_, b)| (reach(&pol), -worst(&pol)) >= (reach(b), -worst(b)));
+        if better {
             best = Some((o.clone(), pol));
         }
         feasible
@@ -98,7 +111,18 @@ pub fn plan(
         e => e,
     })?;
     let interrupted = stop.load(std::sync::atomic::Ordering::SeqCst);
-    let (mut outcome, pol) = best.expect("ADMM offers every iterate");
+    let (mut outcome, mut pol) = best.expect("ADMM offers every iterate");
+    if pol.failed_knot.is_some() {
+        pol = polish::polish(
+            s,
+            &world,
+            &outcome,
+            &nlp_backend,
+            &settings.polish,
+            PolishScope::AllKnots,
+        );
+        polish_seconds += pol.seconds;
+    }
     outcome.history = last.history;
     outcome.mip_seconds = last.mip_seconds;
     outcome.nlp_seconds = last.nlp_seconds;

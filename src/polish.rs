@@ -89,6 +89,16 @@ fn violations(m: &NlpModel, x: &[f64]) -> Vec<f64> {
     m.violations(x, Family::ALL.len(), Family::Bounds.index())
 }
 
+/// How far polish goes when a knot fails.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PolishScope {
+    /// Polish every knot (the best effort for a plan that will not pass).
+    AllKnots,
+    /// Stop at the first knot that stays infeasible: the later knots keep
+    /// their ADMM poses. Cheap for an iterate that is only being tried.
+    UntilFirstFailure,
+}
+
 /// Runs polish from the ADMM outcome.
 pub fn polish(
     s: &Scenario,
@@ -96,6 +106,7 @@ pub fn polish(
     admm: &AdmmOutcome,
     backend: &dyn NlpBackend,
     settings: &NlpSettings,
+    scope: PolishScope,
 ) -> PolishOutcome {
     let clock = std::time::Instant::now();
     let reference_model = reference(s, world, admm);
@@ -114,6 +125,10 @@ pub fn polish(
     let mut iterations = 0;
     for (t, modes) in admm.modes.iter().enumerate() {
         let g = guess(admm, t);
+        if failed_knot.is_some() && scope == PolishScope::UntilFirstFailure {
+            states.push(g);
+            continue;
+        }
         // Attempts: from the ADMM pose; then, when that fails (typically a
         // speed limit to the knot before), from the previous knot's polished
         // pose, tracking the ADMM pose and then the previous pose.
