@@ -13,6 +13,7 @@ pub mod admm;
 pub mod check;
 pub mod compare;
 pub mod error;
+pub mod export;
 pub mod formulation;
 pub mod model;
 pub mod motion;

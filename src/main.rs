@@ -85,17 +85,25 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
-    /// Sample a plan as joint trajectories: DIR/unit<l>.csv per unit and
-    /// DIR/trajectory.json (angles, velocities, base pose, latch events).
+    /// Export a plan: joint trajectories (--rate: DIR/unit<l>.csv per unit and
+    /// DIR/trajectory.json), the unit and its boxes as URDF (--urdf), a
+    /// MuJoCo scene with one keyframe per knot and the latch schedule (--mjcf).
+    #[command(group(clap::ArgGroup::new("format").required(true).multiple(true).args(["rate", "urdf", "mjcf"])))]
     Export {
         /// plan.json to export.
         plan: PathBuf,
-        /// Sample rate, Hz (> 0, ≤ 10000).
+        /// Sample rate of the joint trajectories, Hz (> 0, ≤ 10000).
         #[arg(long, allow_negative_numbers = true)]
-        rate: f64,
-        /// Output directory (default: the plan's directory).
-        #[arg(long)]
+        rate: Option<f64>,
+        /// Output directory of the trajectories (default: the plan's directory).
+        #[arg(long, requires = "rate")]
         out: Option<PathBuf>,
+        /// Write limms_unit.urdf and box<i>.urdf into this directory.
+        #[arg(long)]
+        urdf: Option<PathBuf>,
+        /// Write the MuJoCo (MJCF) scene of the plan to this file.
+        #[arg(long)]
+        mjcf: Option<PathBuf>,
     },
     /// Write the scenario's first ADMM MIP (modes, regions, dynamics) as free MPS.
     ExportMip {
@@ -258,7 +266,13 @@ fn main() -> ExitCode {
             json,
         } => run_compare(&scenario, &variants, &settings, json.as_deref()),
         Command::Render { plan, out } => run_render(&plan, out),
-        Command::Export { plan, rate, out } => run_export(&plan, rate, out),
+        Command::Export {
+            plan,
+            rate,
+            out,
+            urdf,
+            mjcf,
+        } => run_export(&plan, rate, out, urdf.as_deref(), mjcf.as_deref()),
         Command::ExportMip { scenario, file } => {
             let s = match Scenario::load(&scenario) {
                 Ok(s) => s,
@@ -589,19 +603,36 @@ fn run_render(path: &Path, out: Option<PathBuf>) -> ExitCode {
     }
 }
 
-fn run_export(path: &Path, rate: f64, out: Option<PathBuf>) -> ExitCode {
-    let written = read_well_formed(path).and_then(|p| {
-        let traj = limms::motion::Trajectory::from_plan(&p, rate)?;
-        let dir = out.unwrap_or_else(|| plan_dir(path));
-        let files = limms::motion::write_trajectory(&dir, &traj)?;
-        Ok((traj, files))
-    });
-    match written {
-        Ok((traj, files)) => {
-            for f in files {
-                println!("wrote {}", f.display());
+fn run_export(
+    path: &Path,
+    rate: Option<f64>,
+    out: Option<PathBuf>,
+    urdf: Option<&Path>,
+    mjcf: Option<&Path>,
+) -> ExitCode {
+    let dir = out.unwrap_or_else(|| plan_dir(path));
+    let request = limms::export::ExportRequest {
+        trajectory: rate.map(|r| (r, dir.as_path())),
+        urdf,
+        mjcf,
+    };
+    let exported = read_well_formed(path).and_then(|p| limms::export::export(&p, &request));
+    match exported {
+        Ok(e) => {
+            for f in &e.files {
+                match &e.scene {
+                    Some(s) if Some(f.as_path()) == mjcf => println!(
+                        "wrote {} ({} keyframes, {} latch welds)",
+                        f.display(),
+                        s.keyframes,
+                        s.latches.len()
+                    ),
+                    _ => println!("wrote {}", f.display()),
+                }
             }
-            println!("{}", traj.speed_report());
+            if let Some(traj) = &e.trajectory {
+                println!("{}", traj.speed_report());
+            }
             ExitCode::SUCCESS
         }
         Err(e) => fail(e),

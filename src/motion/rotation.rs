@@ -29,6 +29,11 @@ pub fn transpose(a: &M3) -> M3 {
     std::array::from_fn(|i| std::array::from_fn(|j| a[j][i]))
 }
 
+/// Rᵀv: a world vector in the frame R.
+pub fn apply_transpose(r: &M3, v: V3) -> V3 {
+    std::array::from_fn(|c| (0..3).map(|i| r[i][c] * v[i]).sum())
+}
+
 /// Rot(axis, θ): rotation by θ about the local x or z axis.
 pub fn about(axis: Axis, angle: f64) -> M3 {
     let (c, s) = (angle.cos(), angle.sin());

@@ -1,0 +1,366 @@
+//! `limms export --urdf` and `--mjcf` (src/export/): the URDF parsed by
+//! `urdf-rs` against the robot config and, through its own joint
+//! transforms, against the plan's frames; the MJCF's structure (keyframes,
+//! bodies, latch schedule, escaped names); bad input. Runs on the committed
+//! fixture plan (no planning). The MuJoCo replay is tests/mujoco.rs.
+
+mod common;
+
+use std::collections::BTreeSet;
+use std::path::Path;
+
+use common::{fixture, limms, temp_dir, FIXTURE};
+use limms::export::mjcf::{latch_schedule, scene};
+use limms::export::urdf::{box_urdf, unit_urdf, UNIT_FILE};
+use limms::export::LINK_RADIUS;
+use limms::motion::unit_motion;
+use limms::scenario::{JointAxis, Robot};
+
+const TOL: f64 = 1e-12;
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= TOL * (1.0 + b.abs())
+}
+
+/// Rodrigues: the rotation by `angle` about the unit vector `axis`.
+fn axis_angle(axis: [f64; 3], angle: f64) -> [[f64; 3]; 3] {
+    let [x, y, z] = axis;
+    let (c, s) = (angle.cos(), angle.sin());
+    let t = 1.0 - c;
+    [
+        [t * x * x + c, t * x * y - s * z, t * x * z + s * y],
+        [t * x * y + s * z, t * y * y + c, t * y * z - s * x],
+        [t * x * z - s * y, t * y * z + s * x, t * z * z + c],
+    ]
+}
+
+fn mat_mul(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
+}
+
+fn apply(r: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| (0..3).map(|k| r[i][k] * v[k]).sum())
+}
+
+#[test]
+fn unit_urdf_parses_and_matches_the_robot_config() {
+    let dir = temp_dir("export-urdf");
+    let (code, out, err) = limms(&["export", FIXTURE, "--urdf", dir.to_str().unwrap()]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(
+        out.contains(UNIT_FILE) && out.contains("box0.urdf"),
+        "{out}"
+    );
+    let robot = fixture().scenario.robot;
+    let urdf = urdf_rs::read_file(dir.join(UNIT_FILE)).expect("urdf-rs parses the unit");
+    assert_eq!(urdf.name, "limms_unit");
+    // 7 links with mass and a cylinder each, and the massless tip frame.
+    assert_eq!(urdf.links.len(), 8);
+    for (j, link) in urdf.links.iter().take(7).enumerate() {
+        assert_eq!(link.name, format!("link{j}"));
+        let len = robot.link_lengths[j];
+        assert!(
+            close(link.inertial.mass.value, robot.link_mass(j)),
+            "link {j}"
+        );
+        assert!(close(link.inertial.origin.xyz[0], len / 2.0));
+        assert_eq!(link.collision.len(), 1);
+        match link.collision[0].geometry {
+            urdf_rs::Geometry::Cylinder { radius, length } => {
+                assert!(close(radius, LINK_RADIUS) && close(length, len), "link {j}");
+            }
+            ref g => panic!("link {j}: collision {g:?}"),
+        }
+        assert!(close(link.collision[0].origin.xyz[0], len / 2.0));
+    }
+    let total: f64 = urdf.links.iter().map(|l| l.inertial.mass.value).sum();
+    assert!(close(total, robot.mass), "{total}");
+    assert_eq!(urdf.links[7].name, "tip");
+    // 6 joints: origin = the previous link's length, axis per config,
+    // limits = joint speed and torque; then the fixed tip latch.
+    assert_eq!(urdf.joints.len(), 7);
+    for (i, joint) in urdf.joints.iter().take(6).enumerate() {
+        let k = i + 1;
+        assert_eq!(joint.name, format!("joint{k}"));
+        assert_eq!(joint.joint_type, urdf_rs::JointType::Continuous);
+        assert_eq!(joint.parent.link, format!("link{i}"));
+        assert_eq!(joint.child.link, format!("link{k}"));
+        assert_eq!(*joint.origin.xyz, [robot.link_lengths[i], 0.0, 0.0]);
+        assert_eq!(*joint.origin.rpy, [0.0; 3]);
+        let axis = match robot.joint_axes[i] {
+            JointAxis::Twist => [1.0, 0.0, 0.0],
+            JointAxis::Bend => [0.0, 0.0, 1.0],
+        };
+        assert_eq!(*joint.axis.xyz, axis, "joint {k}");
+        assert_eq!(joint.limit.velocity, robot.joint_speed);
+        assert_eq!(joint.limit.effort, robot.joint_torque);
+    }
+    let tip = &urdf.joints[6];
+    assert_eq!(tip.joint_type, urdf_rs::JointType::Fixed);
+    assert_eq!(
+        (tip.parent.link.as_str(), tip.child.link.as_str()),
+        ("link6", "tip")
+    );
+    let reach: f64 = urdf.joints.iter().map(|j| j.origin.xyz[0]).sum();
+    assert!(close(reach, robot.link_lengths.iter().sum()), "{reach}");
+
+    let b = urdf_rs::read_file(dir.join("box0.urdf")).expect("urdf-rs parses the box");
+    let spec = &fixture().scenario.boxes[0];
+    assert_eq!(b.name, spec.name);
+    assert_eq!(b.links.len(), 1);
+    assert!(close(b.links[0].inertial.mass.value, spec.mass));
+    let izz = spec.mass * (spec.size[0].powi(2) + spec.size[1].powi(2)) / 12.0;
+    assert!(close(b.links[0].inertial.inertia.izz, izz));
+    match b.links[0].collision[0].geometry {
+        urdf_rs::Geometry::Box { ref size } => assert_eq!(**size, spec.size),
+        ref g => panic!("box collision {g:?}"),
+    }
+}
+
+/// The URDF's own joint transforms, driven by the plan's joint angles from
+/// the plan's base frame, land every link frame (and the tip) on the plan's
+/// frames at every knot.
+#[test]
+fn urdf_kinematics_reproduce_the_plan_frames() {
+    let plan = fixture();
+    let urdf = urdf_rs::read_from_string(&unit_urdf(&plan.scenario.robot).unwrap()).unwrap();
+    let motion = unit_motion(&plan, 0).unwrap();
+    let mut worst: f64 = 0.0;
+    for (t, step) in plan.steps.iter().enumerate() {
+        let frames = &step.units[0].frames;
+        let (mut p, mut r) = (motion.base[t].position, motion.base[t].rotation);
+        let mut origins = vec![p];
+        for (i, joint) in urdf.joints.iter().enumerate() {
+            let offset = apply(&r, *joint.origin.xyz);
+            p = std::array::from_fn(|c| p[c] + offset[c]);
+            if i < 6 {
+                r = mat_mul(&r, &axis_angle(*joint.axis.xyz, motion.angles[t][i]));
+            }
+            origins.push(p);
+        }
+        assert_eq!(origins.len(), frames.len());
+        for (o, f) in origins.iter().zip(frames) {
+            let d = (0..3).map(|c| (o[c] - f.position[c]).powi(2)).sum::<f64>();
+            worst = worst.max(d.sqrt());
+        }
+    }
+    assert!(
+        worst < 1e-6,
+        "URDF forward kinematics off the plan by {worst} m"
+    );
+}
+
+#[test]
+fn urdf_follows_a_non_default_robot() {
+    let robot = Robot {
+        link_lengths: vec![0.1, 0.2, 0.3, 0.4, 0.3, 0.2, 0.1],
+        joint_axes: vec![JointAxis::Bend; 6],
+        link_masses: Some(vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]),
+        joint_speed: 1.5,
+        joint_torque: 12.0,
+        ..Robot::default()
+    };
+    let urdf = urdf_rs::read_from_string(&unit_urdf(&robot).unwrap()).unwrap();
+    for (j, link) in urdf.links.iter().take(7).enumerate() {
+        assert_eq!(link.inertial.mass.value, (j + 1) as f64);
+    }
+    for (i, joint) in urdf.joints.iter().take(6).enumerate() {
+        assert_eq!(*joint.axis.xyz, [0.0, 0.0, 1.0]);
+        assert_eq!(joint.origin.xyz[0], robot.link_lengths[i]);
+        assert_eq!((joint.limit.velocity, joint.limit.effort), (1.5, 12.0));
+    }
+    assert_eq!(urdf.joints[6].origin.xyz[0], 0.1);
+    let bad = Robot {
+        joint_axes: vec![JointAxis::Bend; 5],
+        ..Robot::default()
+    };
+    let e = unit_urdf(&bad).unwrap_err().to_string();
+    assert!(e.contains("6 joint axes"), "{e}");
+}
+
+fn attr<'a>(n: &roxmltree::Node<'a, '_>, key: &str) -> &'a str {
+    n.attribute(key)
+        .unwrap_or_else(|| panic!("<{}> has no {key}", n.tag_name().name()))
+}
+
+fn numbers(s: &str) -> Vec<f64> {
+    s.split_whitespace().map(|x| x.parse().unwrap()).collect()
+}
+
+#[test]
+fn mjcf_has_the_scene_keyframes_and_latch_schedule() {
+    let plan = fixture();
+    let dir = temp_dir("export-mjcf");
+    let file = dir.join("scene.xml");
+    let (code, out, err) = limms(&["export", FIXTURE, "--mjcf", file.to_str().unwrap()]);
+    assert_eq!(code, 0, "{out}{err}");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let doc = roxmltree::Document::parse(&text).expect("well-formed XML");
+    let all = |tag: &str| -> Vec<roxmltree::Node> {
+        doc.descendants().filter(|n| n.has_tag_name(tag)).collect()
+    };
+    let t_count = plan.steps.len();
+    // Floors of the two ground regions, a wall plate, translucent regions.
+    let geoms: BTreeSet<&str> = all("geom").iter().map(|g| attr(g, "name")).collect();
+    for g in [
+        "floor:floor",
+        "floor:shelf",
+        "wall:w1",
+        "region:air",
+        "box:box",
+    ] {
+        assert!(geoms.contains(g), "no geom {g}: {geoms:?}");
+    }
+    assert!(!geoms.contains("floor:air"), "an air region has no floor");
+    // One mocap unit with 6 hinges, one free box.
+    let mocap: Vec<_> = all("body")
+        .into_iter()
+        .filter(|b| b.attribute("mocap") == Some("true"))
+        .collect();
+    assert_eq!(mocap.len(), plan.scenario.units.count);
+    let hinges = mocap[0]
+        .descendants()
+        .filter(|n| n.has_tag_name("joint"))
+        .count();
+    assert_eq!(hinges, 6);
+    assert_eq!(all("freejoint").len(), plan.scenario.boxes.len());
+    // One keyframe per knot at its time, with the joint angles and box pose.
+    let keys = all("key");
+    assert_eq!(keys.len(), t_count);
+    let motion = unit_motion(&plan, 0).unwrap();
+    for (t, key) in keys.iter().enumerate() {
+        assert_eq!(attr(key, "name"), format!("knot{t}"));
+        assert_eq!(numbers(attr(key, "time")), [plan.steps[t].time]);
+        let qpos = numbers(attr(key, "qpos"));
+        assert_eq!(qpos.len(), 6 + 7);
+        assert_eq!(qpos[..6], motion.angles[t]);
+        assert_eq!(qpos[6..9], plan.steps[t].boxes[0].position);
+        assert_eq!(qpos[9..], [1.0, 0.0, 0.0, 0.0]);
+        let qvel = numbers(attr(key, "qvel"));
+        assert_eq!(qvel[6..9], plan.steps[t].boxes[0].velocity);
+        assert_eq!(numbers(attr(key, "mpos")), motion.base[t].position);
+    }
+    // The latch schedule: welds named after the connection, inactive by
+    // default, and per keyframe active exactly where the plan latches.
+    let welds = all("weld");
+    let schedule = latch_schedule(&plan);
+    assert_eq!(welds.len(), schedule.len());
+    assert!(out.contains(&format!("{t_count} keyframes, {} latch welds", welds.len())));
+    let numerics: Vec<_> = all("numeric");
+    assert_eq!(numerics.len(), welds.len());
+    for (w, n) in welds.iter().zip(&numerics) {
+        assert_eq!(attr(w, "name"), attr(n, "name"));
+        assert_eq!(attr(w, "active"), "false");
+        assert_eq!(numbers(attr(n, "data")).len(), t_count);
+    }
+    for t in 0..t_count {
+        let mut active: Vec<String> = welds
+            .iter()
+            .zip(&numerics)
+            .filter(|(_, n)| numbers(attr(n, "data"))[t] == 1.0)
+            .map(|(w, _)| attr(w, "name").split_once(':').unwrap().1.to_string())
+            .collect();
+        active.sort();
+        let mut expected: Vec<String> = plan.steps[t].units[0]
+            .connections
+            .iter()
+            .map(|c| {
+                let end = if c.end == limms::formulation::EndName::Base {
+                    "base"
+                } else {
+                    "tip"
+                };
+                let target = match c.to {
+                    limms::formulation::Target::WallAnchor { .. } => "anchor:w1",
+                    limms::formulation::Target::BoxAnchor { face: 1, .. } => "box:box/-x",
+                    ref other => panic!("unexpected target {other:?}"),
+                };
+                format!("unit0.{end}~{target}")
+            })
+            .collect();
+        expected.sort();
+        assert_eq!(active, expected, "knot {t}");
+    }
+    // The throw: the wall latch is held through the release, re-made after
+    // the unit let go at knots 5..8; the box latch twice.
+    let spans: Vec<(usize, usize)> = schedule.iter().map(|w| (w.first, w.last)).collect();
+    assert_eq!(spans, [(1, 4), (2, 4), (9, 12), (9, 11)]);
+}
+
+#[test]
+fn mjcf_names_are_escaped() {
+    let mut plan = fixture();
+    let weird = "crate <A&B> \"fragile\"";
+    plan.scenario.boxes[0].name = weird.into();
+    plan.scenario.anchors[0].name = "w'1".into();
+    let xml = scene(&plan).unwrap().xml;
+    let doc = roxmltree::Document::parse(&xml).expect("well-formed XML");
+    let names: BTreeSet<&str> = doc
+        .descendants()
+        .filter_map(|n| n.attribute("name"))
+        .collect();
+    for n in [
+        format!("box:{weird}"),
+        format!("box:{weird}/-x"),
+        "anchor:w'1".to_string(),
+        format!("latch1:unit0.tip~box:{weird}/-x"),
+    ] {
+        assert!(names.contains(n.as_str()), "no {n:?} in {names:?}");
+    }
+    let b = urdf_rs::read_from_string(&box_urdf(&plan.scenario.boxes[0])).unwrap();
+    assert_eq!(b.name, weird);
+}
+
+#[test]
+fn export_rejects_bad_input() {
+    let dir = temp_dir("export-bad");
+    let d = |p: &str| dir.join(p).to_str().unwrap().to_string();
+    // Missing plan: I/O error.
+    let (code, _, err) = limms(&["export", &d("none.json"), "--mjcf", &d("s.xml")]);
+    assert_eq!(code, 6, "{err}");
+    assert!(err.contains("none.json"), "{err}");
+    // Malformed plan: invalid input, with file and position.
+    std::fs::write(dir.join("trunc.json"), "{\"schema_version\": 1,").unwrap();
+    let (code, _, err) = limms(&["export", &d("trunc.json"), "--urdf", &d("u")]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("trunc.json:1:"), "{err}");
+    // Unwritable destination: a directory below a regular file.
+    std::fs::write(dir.join("file"), "").unwrap();
+    let (code, _, err) = limms(&["export", FIXTURE, "--urdf", &d("file/u")]);
+    assert_eq!(code, 6, "{err}");
+    assert!(err.contains("file/u"), "{err}");
+    let (code, _, err) = limms(&["export", FIXTURE, "--mjcf", &d("file/s.xml")]);
+    assert_eq!(code, 6, "{err}");
+    // No format, or --out without --rate: usage errors.
+    let (code, _, err) = limms(&["export", FIXTURE]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--rate") && err.contains("--mjcf"), "{err}");
+    let (code, _, err) = limms(&["export", FIXTURE, "--urdf", &d("u"), "--out", &d("o")]);
+    assert_eq!(code, 2, "{err}");
+    // A bad rate fails before anything is written.
+    let (code, _, err) = limms(&["export", FIXTURE, "--rate", "0", "--mjcf", &d("s.xml")]);
+    assert_eq!(code, 2, "{err}");
+    assert!(!Path::new(&d("s.xml")).exists());
+    // All three at once.
+    let (code, out, err) = limms(&[
+        "export",
+        FIXTURE,
+        "--rate",
+        "5",
+        "--out",
+        &d("traj"),
+        "--urdf",
+        &d("u"),
+        "--mjcf",
+        &d("s.xml"),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    for f in [
+        "traj/unit0.csv",
+        "traj/trajectory.json",
+        "u/limms_unit.urdf",
+        "s.xml",
+    ] {
+        assert!(dir.join(f).exists(), "{f} missing: {out}");
+    }
+}
