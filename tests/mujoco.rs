@@ -175,3 +175,71 @@ fn mujoco_compiles_escaped_names() {
     let (code, out, err, _) = replay(&scene, &path, &dir.join("report.json"));
     assert_eq!(code, 0, "{out}{err}");
 }
+
+/// A unit-unit latch (an add-arm chain): unit 1 stands straight out of
+/// unit 0's tip, its base latched there at knots 5..8 (listed on both
+/// units). The schedule has one weld for the pair, and the replay finds
+/// the ends together, the weld active exactly there and holding.
+#[test]
+fn mujoco_replays_a_unit_to_unit_latch() {
+    use limms::formulation::{EndName, Target};
+    use limms::motion::{forward_kinematics, Pose};
+    use limms::output::plan::Connection;
+
+    let dir = temp_dir("mujoco-chain");
+    let mut plan = fixture();
+    plan.scenario.units.count = 2;
+    let robot = plan.scenario.robot.clone();
+    for (t, step) in plan.steps.iter_mut().enumerate() {
+        let tip = step.units[0].frames[7].clone();
+        let mut second = step.units[0].clone();
+        let base = Pose {
+            position: tip.position,
+            rotation: tip.rotation,
+        };
+        second.frames = forward_kinematics(&robot, &base, &[0.3, 0.2, -0.1, 0.4, 0.0, 0.0]);
+        second.connections.clear();
+        if (5..=8).contains(&t) {
+            step.units[0].connections.push(Connection {
+                end: EndName::Tip,
+                to: Target::Unit {
+                    unit: 1,
+                    end: EndName::Base,
+                },
+            });
+            second.connections.push(Connection {
+                end: EndName::Base,
+                to: Target::Unit {
+                    unit: 0,
+                    end: EndName::Tip,
+                },
+            });
+        }
+        step.units.push(second);
+    }
+    let scene = limms::export::mjcf::scene(&plan).unwrap();
+    let chain: Vec<_> = scene
+        .latches
+        .iter()
+        .filter(|w| w.name.contains("~unit"))
+        .collect();
+    assert_eq!(chain.len(), 1, "{:?}", scene.latches);
+    assert!(
+        chain[0].name.ends_with(":unit0.tip~unit1.base"),
+        "{}",
+        chain[0].name
+    );
+    assert_eq!((chain[0].first, chain[0].last), (5, 8));
+    let (scene_path, plan_path) = (dir.join("scene.xml"), dir.join("plan.json"));
+    std::fs::write(&scene_path, &scene.xml).unwrap();
+    limms::output::write_plan(&plan_path, &plan).unwrap();
+    let (code, out, err, report) = replay(&scene_path, &plan_path, &dir.join("report.json"));
+    assert_eq!(code, 0, "{out}{err}");
+    // 14 latched ends of unit 0 as before, plus both ends of the chain
+    // latch at 4 knots.
+    assert_eq!(report["latched_end_checks"], 14 + 8);
+    assert!(
+        report["worst"]["weld_residual"].as_f64().unwrap() < 1e-6,
+        "{report}"
+    );
+}
