@@ -435,9 +435,11 @@ fn keyframe(plan: &Plan, motions: &[UnitMotion], t: usize) -> Element {
 }
 
 /// The MJCF scene of a well-formed plan (`check::require_well_formed`).
-/// Errors when a unit's frames cannot be read as joint angles.
+/// Errors when the embedded scenario does not validate or a unit's frames
+/// cannot be read as joint angles.
 pub fn scene(plan: &Plan) -> Result<MjcfScene> {
     let s = &plan.scenario;
+    s.validate("plan scenario")?;
     check_robot_shape(&s.robot)?;
     let world = World::new(s);
     let motions = plan_motions(plan)?;
