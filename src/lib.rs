@@ -14,6 +14,7 @@ pub mod bench;
 pub mod check;
 pub mod compare;
 pub mod error;
+pub mod export;
 pub mod formulation;
 pub mod model;
 pub mod motion;
