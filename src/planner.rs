@@ -112,7 +112,9 @@ pub fn plan(
     })?;
     let interrupted = stop.load(std::sync::atomic::Ordering::SeqCst);
     let (mut outcome, mut pol) = best.expect("ADMM offers every iterate");
-    if pol.failed_knot.is_some() {
+    // After Ctrl-C the best plan so far is returned as it is: the knots
+    // after its first failed one keep their ADMM poses.
+    if pol.failed_knot.is_some() && !interrupted {
         pol = polish::polish(
             s,
             &world,
