@@ -252,10 +252,10 @@ pub fn bench(
     }
 }
 
-/// `x` in a table cell: 3 significant digits, `—` when not a number.
-fn cell(x: f64, unit: &str) -> String {
+/// Seconds in a table cell: 3 decimals, `—` when not a number.
+fn cell(x: f64) -> String {
     if x.is_finite() {
-        format!("{x:.3}{unit}")
+        format!("{x:.3}")
     } else {
         "—".into()
     }
@@ -298,10 +298,10 @@ impl std::fmt::Display for BenchReport {
                     r.binary.to_string(),
                     r.rows.to_string(),
                     r.iterations.to_string(),
-                    cell(r.mip_seconds, ""),
-                    cell(r.nlp_seconds, ""),
-                    cell(r.polish_seconds, ""),
-                    cell(r.total_seconds, ""),
+                    cell(r.mip_seconds),
+                    cell(r.nlp_seconds),
+                    cell(r.polish_seconds),
+                    cell(r.total_seconds),
                     format!("{}/{}", sci(r.box_residual[0]), sci(r.box_residual[1])),
                     format!("{}/{}", sci(r.joint_residual[0]), sci(r.joint_residual[1])),
                     sci(r.max_violation),

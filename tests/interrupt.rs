@@ -2,14 +2,17 @@
 //! call, writes the best plan so far marked `"complete": false` (whole, as
 //! plan.json is written atomically) and exits with code 5.
 
+mod common;
+
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
+use common::{assert_no_temp_files, temp_dir};
+
 #[test]
 fn sigint_writes_the_best_plan_so_far_and_exits_5() {
-    let dir = std::env::temp_dir().join(format!("limms-sigint-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let dir = temp_dir("sigint");
     let mut child = Command::new(env!("CARGO_BIN_EXE_limms"))
         .args(["plan", "throwing", "--json-log", "--out"])
         .arg(&dir)
@@ -57,12 +60,7 @@ fn sigint_writes_the_best_plan_so_far_and_exits_5() {
     assert_eq!(plan["complete"], serde_json::Value::Bool(false));
     assert!(plan["steps"].as_array().is_some_and(|s| s.len() == 14));
     // No temporary file is left behind.
-    let leftovers: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .filter_map(|e| e.ok())
-        .filter(|e| e.file_name().to_string_lossy().contains(".tmp"))
-        .collect();
-    assert!(leftovers.is_empty(), "{leftovers:?}");
+    assert_no_temp_files(&dir);
     eprintln!("stopped {waited:?} after SIGINT");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -7,7 +7,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{decode_png, fixture, limms, std_dev, temp_dir, FIXTURE};
+use common::{assert_no_temp_files, decode_png, fixture, limms, std_dev, temp_dir, FIXTURE};
 use limms::output::plots::{convergence_series, force_series, CONVERGENCE_SIZE, FORCES_SIZE};
 
 #[test]
@@ -113,12 +113,7 @@ fn renderings_decode_at_their_size_and_are_not_blank() {
     assert!(svg.contains("<svg"), "not an SVG");
     assert!(svg.contains("r_pB mean") && svg.contains("ADMM iteration"));
     // No temporary files left behind by the atomic writes.
-    let leftovers: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .filter_map(|e| e.ok())
-        .filter(|e| e.file_name().to_string_lossy().contains(".tmp"))
-        .collect();
-    assert!(leftovers.is_empty(), "{leftovers:?}");
+    assert_no_temp_files(&dir);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -1,5 +1,5 @@
-//! Helpers shared by the output tests (`tests/outputs.rs`, `tests/browser.rs`,
-//! `tests/motion.rs`).
+//! Helpers shared by the integration tests (`tests/outputs.rs`,
+//! `tests/browser.rs`, `tests/motion.rs`, `tests/interrupt.rs`, …).
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
@@ -24,6 +24,17 @@ pub fn temp_dir(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("temp dir");
     dir
+}
+
+/// Asserts that `dir` holds no temporary file of an atomic write
+/// (`output::write_atomic` names them `*.tmp`).
+pub fn assert_no_temp_files(dir: &Path) {
+    let leftovers: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().contains(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
 }
 
 /// Runs the `limms` binary: (exit code, stdout, stderr).
