@@ -16,6 +16,7 @@ use crate::formulation::StepModes;
 use crate::model::{World, BOX_FACES, FRAMES, LINKS};
 use crate::progress::{Progress, Stage};
 use crate::scenario::Scenario;
+use crate::solve::relax_fix::relax_and_fix;
 use crate::solve::MipStatus;
 use crate::solve::{
     CompiledNlp, Expr, MipBackend, MipSettings, NlpBackend, NlpSettings, NlpStatus, Var,
@@ -45,6 +46,11 @@ pub struct AdmmSettings {
     /// k the pre-checks allow, then k + 1, … until one has a solution; that
     /// plan, extra units idle, starts the full MIP.
     pub grow_team: bool,
+    /// Find the first MIP solution of a large model by relax-and-fix
+    /// (default: windows of 2 knots, for models with at least 2 000
+    /// binaries), after the smaller-team seed and before the direct search.
+    /// `None` searches the whole MIP directly, as the paper did.
+    pub relax_and_fix: Option<RelaxAndFix>,
     /// Start every MIP solve after the first from the previous iterate
     /// (default true). `false` makes each iteration search from scratch,
     /// as the paper's runs did.
@@ -54,6 +60,29 @@ pub struct AdmmSettings {
     pub mode_search: ModeSearch,
     /// NLP settings of every per-knot solve.
     pub nlp: NlpSettings,
+}
+
+/// Relax-and-fix for the first MIP solution ([`crate::solve::relax_fix`]):
+/// the knots are taken `window` at a time, integral in their window, fixed
+/// before it and relaxed after it. On the heavy-box MIP (3 097 binaries) it
+/// finds a first solution in about 40 s where the direct search finds none in
+/// 240 s; on the throwing MIP (823 binaries) the direct search is faster and
+/// its plan better, hence the size threshold.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RelaxAndFix {
+    /// Knots per window (default 2).
+    pub window: usize,
+    /// Smallest number of binaries at which it is used (default 2 000).
+    pub min_binaries: usize,
+}
+
+impl Default for RelaxAndFix {
+    fn default() -> Self {
+        RelaxAndFix {
+            window: 2,
+            min_binaries: 2000,
+        }
+    }
 }
 
 /// When an ADMM iteration's MIP step may change the binaries (modes,
@@ -104,6 +133,7 @@ impl Default for AdmmSettings {
                 ..MipSettings::default()
             },
             grow_team: true,
+            relax_and_fix: Some(RelaxAndFix::default()),
             warm_start: true,
             mode_search: ModeSearch::WhenStalled { stall: 0.1 },
             nlp: NlpSettings {
@@ -644,6 +674,29 @@ pub fn run(
             seed_from_smaller_team(s, mip, mip_backend, &settings.first_mip, stop);
         start = seed;
         first_seconds = seconds;
+    }
+    if start.is_none() {
+        if let Some(rf) = settings
+            .relax_and_fix
+            .filter(|rf| mip.model.integer_count() >= rf.min_binaries)
+        {
+            let out = relax_and_fix(
+                &mip.model,
+                &mip.binaries_by_knot(),
+                rf.window,
+                mip_backend,
+                &until_first_solution(&settings.first_mip),
+                stop,
+            );
+            if std::env::var_os("LIMMS_DEBUG").is_some() {
+                eprintln!(
+                    "relax-and-fix, {} knot(s) per window: {} after {} solve(s) in {:.1} s",
+                    rf.window, out.status, out.solves, out.seconds
+                );
+            }
+            first_seconds += out.seconds;
+            start = out.values;
+        }
     }
     for it in 0..settings.iterations.max(1) {
         if !settings.warm_start {

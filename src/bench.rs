@@ -22,7 +22,8 @@ pub enum BenchConfig {
     /// starts, modes held while the residual falls).
     Limms,
     /// Closer to the paper's runs: the MIP searches modes in every
-    /// iteration, from scratch (no warm start, no smaller-team seed).
+    /// iteration, from scratch (no warm start, no smaller-team seed,
+    /// no relax-and-fix).
     /// It keeps limms's per-knot NLPs and MIP encoding: the paper's single
     /// whole-horizon NLP and its unreduced MIP are not built.
     Paper,
@@ -44,6 +45,7 @@ impl BenchConfig {
             s.admm.mode_search = ModeSearch::EveryIteration;
             s.admm.warm_start = false;
             s.admm.grow_team = false;
+            s.admm.relax_and_fix = None;
         }
         s
     }

@@ -185,6 +185,35 @@ impl MipFormulation {
         }
     }
 
+    /// The binaries of each knot `[t]`: box and unit modes and regions, the
+    /// mid-step regions of step t → t+1, ground contacts and connections.
+    /// (User-rule auxiliaries belong to no knot.) The stages of
+    /// [`crate::solve::relax_fix`].
+    pub fn binaries_by_knot(&self) -> Vec<Vec<Var>> {
+        let v = &self.vars;
+        (0..self.horizon)
+            .map(|t| {
+                let mut out: Vec<Var> = Vec::new();
+                for b in 0..v.box_mode.len() {
+                    out.extend(v.box_mode[b][t]);
+                    out.extend(&v.box_region[b][t]);
+                    if let Some(mid) = v.box_mid_region[b].get(t) {
+                        out.extend(mid);
+                    }
+                }
+                for l in 0..v.unit_mode.len() {
+                    out.extend(v.unit_mode[l][t]);
+                    out.extend(v.point_region[l][t].iter().flatten());
+                    out.extend(v.ground_contact[l][t]);
+                }
+                out.extend(v.wall[t].iter().map(|c| c.3));
+                out.extend(v.box_anchor[t].iter().map(|c| c.var));
+                out.extend(v.chains[t].iter().map(|c| c.1));
+                out
+            })
+            .collect()
+    }
+
     /// Keeps units `first..` out of the plan: free at every knot and standing
     /// still in their start pose. A plan of the remaining units is a plan of
     /// the whole team, so its solution is a valid start for the full MIP.

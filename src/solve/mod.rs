@@ -6,6 +6,7 @@ pub mod expr;
 pub mod highs;
 pub mod mip;
 pub mod nlp;
+pub mod relax_fix;
 pub mod ripopt;
 
 pub use expr::{Expr, Var};
