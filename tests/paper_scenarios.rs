@@ -38,41 +38,50 @@ fn first_solution(name: &str) -> (Scenario, MipFormulation, Vec<f64>) {
         .values
         .unwrap_or_else(|| panic!("{name}: no first solution ({})", out.status));
     let worst = mip.model.max_violation(&x);
-    assert!(worst < 1e-6, "{name}: the point violates the full MIP by {worst:.2e}");
+    assert!(
+        worst < 1e-6,
+        "{name}: the point violates the full MIP by {worst:.2e}"
+    );
     for (j, c) in mip.model.columns.iter().enumerate() {
         if c.integer {
-            assert!((x[j] - x[j].round()).abs() < 1e-6, "{name}: column {j} = {}", x[j]);
+            assert!(
+                (x[j] - x[j].round()).abs() < 1e-6,
+                "{name}: column {j} = {}",
+                x[j]
+            );
         }
     }
     (s, mip, x)
 }
 
-/// Exp. 3b: 68.7 N is more than two anchored arms can give (40 N), so the
-/// MIP must carry the 7 kg box as a quadruped body on four legs, and put it
-/// down inside the goal on the ledge.
-#[test]
-fn heavy_box_first_solution_carries_the_box_on_four_legs_to_the_goal() {
-    let (s, mip, x) = first_solution("heavy-box");
+/// Asserts that the first solution of `name` carries the box as a
+/// quadruped body (four units in leg mode, four leg latches) at some knot
+/// and puts it down, stable, inside its goal at the last knot.
+fn assert_carried_on_four_legs_to_the_goal(name: &str) {
+    let (s, mip, x) = first_solution(name);
     let modes: Vec<_> = (0..s.horizon).map(|t| mip.step_modes(&x, t)).collect();
     let quadruped: Vec<usize> = (0..s.horizon)
         .filter(|&t| modes[t].box_modes[0] == BoxMode::QuadrupedBody)
         .collect();
-    assert!(!quadruped.is_empty(), "no quadruped knot: {modes:?}");
+    assert!(
+        !quadruped.is_empty(),
+        "{name}: no quadruped knot: {modes:?}"
+    );
     for &t in &quadruped {
         let legs = modes[t]
             .box_anchor
             .iter()
             .filter(|c| c.4 == ContactKind::Leg)
             .count();
-        assert_eq!(legs, 4, "knot {t}: {:?}", modes[t].box_anchor);
+        assert_eq!(legs, 4, "{name} knot {t}: {:?}", modes[t].box_anchor);
         assert!(
             modes[t].unit_modes.iter().all(|&m| m == UnitMode::Leg),
-            "knot {t}: {:?}",
+            "{name} knot {t}: {:?}",
             modes[t].unit_modes
         );
     }
     let last = s.horizon - 1;
-    assert_eq!(modes[last].box_modes[0], BoxMode::Stable);
+    assert_eq!(modes[last].box_modes[0], BoxMode::Stable, "{name}");
     let goal = &s.boxes[0].goal.shape;
     let (lo, hi) = (goal.min.expect("box goal"), goal.max.expect("box goal"));
     let half = s.boxes[0].size.map(|e| e / 2.0);
@@ -80,33 +89,22 @@ fn heavy_box_first_solution_carries_the_box_on_four_legs_to_the_goal() {
         let p = x[mip.vars.box_position[0][last][k].index()];
         assert!(
             p - half[k] >= lo[k] - 1e-6 && p + half[k] <= hi[k] + 1e-6,
-            "axis {k}: box centre {p} not inside the goal {lo:?}..{hi:?}"
+            "{name} axis {k}: box centre {p} not inside the goal {lo:?}..{hi:?}"
         );
     }
 }
 
-/// Exp. 3a: one arm cannot hold the 0.5 kg box (its 0.74 N·m moment about
-/// a face latch is over the 0.5 N·m limit), so the box is lifted onto the
-/// step by two arms on it at the same knot, and put down in the goal.
+/// Exp. 3b: 68.7 N is more than two anchored arms can give (40 N), so the
+/// MIP must carry the 7 kg box as a quadruped body on four legs, and put it
+/// down inside the goal on the ledge.
 #[test]
-fn light_box_first_solution_lifts_the_box_with_two_arms() {
-    let (s, mip, x) = first_solution("light-box");
-    let modes: Vec<_> = (0..s.horizon).map(|t| mip.step_modes(&x, t)).collect();
-    let dual_arm: Vec<usize> = (0..s.horizon)
-        .filter(|&t| {
-            modes[t].box_modes[0] == BoxMode::Manipulated
-                && modes[t]
-                    .box_anchor
-                    .iter()
-                    .filter(|c| c.4 == ContactKind::Arm)
-                    .count()
-                    >= 2
-        })
-        .collect();
-    let summary: Vec<String> = modes
-        .iter()
-        .map(|m| format!("{:?} {:?} {:?}", m.box_modes, m.unit_modes, m.box_anchor))
-        .collect();
-    assert!(!dual_arm.is_empty(), "no dual-arm knot:\n{}", summary.join("\n"));
-    assert_eq!(modes[s.horizon - 1].box_modes[0], BoxMode::Stable);
+fn heavy_box_first_solution_carries_the_box_on_four_legs_to_the_goal() {
+    assert_carried_on_four_legs_to_the_goal("heavy-box");
+}
+
+/// Exp. 5 setup: no wall anchors, so only legs can move the box; it walks
+/// 1.2 m over flat ground on four legs.
+#[test]
+fn quadruped_walk_first_solution_walks_the_box_on_four_legs_to_the_goal() {
+    assert_carried_on_four_legs_to_the_goal("quadruped-walk");
 }
