@@ -314,6 +314,7 @@ fn assemble(s: &Scenario, admm: &AdmmOutcome, pol: &PolishOutcome, complete: boo
         let forces = modes
             .box_anchor
             .iter()
+            .filter(|c| c.4.carries_force())
             .map(|&(l, _e, b, face, kind)| ContactForce {
                 box_index: b,
                 face,
@@ -327,7 +328,7 @@ fn assemble(s: &Scenario, admm: &AdmmOutcome, pol: &PolishOutcome, complete: boo
                             .copied()
                             .unwrap_or([0.0; 3]),
                     ),
-                    ContactKind::Leg => None,
+                    ContactKind::Leg | ContactKind::Mount => None,
                 },
             })
             .collect();

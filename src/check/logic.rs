@@ -30,10 +30,7 @@ fn describe(t: &Target) -> String {
         } => format!(
             "box {box_index} face {} ({})",
             FACE_NAMES.get(face).copied().unwrap_or("?"),
-            match contact {
-                ContactKind::Arm => "arm",
-                ContactKind::Leg => "leg",
-            }
+            contact.name()
         ),
         Target::Unit { unit, end } => format!("unit {unit} {}", end_name(end)),
     }
@@ -82,18 +79,16 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                 .iter()
                 .filter(|c| matches!(c.to, Target::BoxAnchor { .. }))
                 .collect();
-            let legs = box_conns
-                .iter()
-                .filter(|c| {
-                    matches!(
-                        c.to,
-                        Target::BoxAnchor {
-                            contact: ContactKind::Leg,
-                            ..
-                        }
+            let of_kind = |kind: ContactKind| {
+                box_conns
+                    .iter()
+                    .filter(
+                        |c| matches!(c.to, Target::BoxAnchor { contact, .. } if contact == kind),
                     )
-                })
-                .count();
+                    .count()
+            };
+            let legs = of_kind(ContactKind::Leg);
+            let mounts = of_kind(ContactKind::Mount);
             acc.rule(box_conns.len() > 1, || {
                 at(format!("holds {} box anchors (at most 1)", box_conns.len()))
             });
@@ -112,6 +107,12 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                 UnitMode::Leg => acc.rule(legs != 1, || {
                     at(format!(
                         "a leg has {legs} leg connections to a box (exactly 1)"
+                    ))
+                }),
+                UnitMode::Mounted => acc.rule(mounts != 1 || u.connections.len() != 1, || {
+                    at(format!(
+                        "a mounted unit has {mounts} mount connections and {} in all (exactly 1 of each)",
+                        u.connections.len()
                     ))
                 }),
                 UnitMode::AddArm | UnitMode::AddLeg => {}
@@ -164,6 +165,18 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                                         "{}: an arm connection needs a unit in arm or add_arm mode",
                                         conn()
                                     ))
+                                });
+                            }
+                            ContactKind::Mount => {
+                                acc.rule(bm.is_some() && bm != Some(BoxMode::Stable), || {
+                                    at(format!(
+                                        "{}: a mount needs a stable box (box is {})",
+                                        conn(),
+                                        bm.map(box_mode_name).unwrap_or("?")
+                                    ))
+                                });
+                                acc.rule(u.mode != UnitMode::Mounted, || {
+                                    at(format!("{}: a mount needs a unit in mounted mode", conn()))
                                 });
                             }
                         }
@@ -234,7 +247,19 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
             let at =
                 |what: String| format!("knot {t}, box {b} ({}): {what}", box_mode_name(bs.mode));
             match bs.mode {
-                BoxMode::Stable | BoxMode::Free => acc.rule(!on_box.is_empty(), || {
+                // Rule 12 with mounted mode: only mounts on a stable box.
+                BoxMode::Stable => {
+                    let held = on_box
+                        .iter()
+                        .filter(|&&(_, k)| k != ContactKind::Mount)
+                        .count();
+                    acc.rule(held > 0, || {
+                        at(format!(
+                            "{held} arm/leg unit ends latched (only mounts allowed)"
+                        ))
+                    })
+                }
+                BoxMode::Free => acc.rule(!on_box.is_empty(), || {
                     at(format!("{} unit ends latched (none allowed)", on_box.len()))
                 }),
                 BoxMode::Manipulated => acc
@@ -337,7 +362,8 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
             }
         }
     }
-    // Continuity: a connection made at knot t is kept for n knots.
+    // Continuity: a connection made at knot t is kept for n knots; a mount
+    // is kept as long as the same latch stays, as a mount or as an arm.
     let n = s.limits.continuity.max(1);
     let steps = ctx.steps();
     for (t, step) in steps.iter().enumerate() {
@@ -347,7 +373,7 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                     steps
                         .get(k)
                         .and_then(|st| st.units.get(l))
-                        .is_some_and(|uu| uu.connections.contains(c))
+                        .is_some_and(|uu| uu.connections.iter().any(|d| continues(c, d)))
                 };
                 if t > 0 && present(t - 1) {
                     continue;
@@ -364,6 +390,29 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                 }
             }
         }
+    }
+}
+
+/// Whether connection `d` at a later knot continues connection `c`: the
+/// same, or a mount become the arm of the same latch.
+fn continues(c: &Connection, d: &Connection) -> bool {
+    if c == d {
+        return true;
+    }
+    match (c.to, d.to) {
+        (
+            Target::BoxAnchor {
+                box_index,
+                face,
+                contact: ContactKind::Mount,
+            },
+            Target::BoxAnchor {
+                box_index: b,
+                face: f,
+                contact: ContactKind::Arm,
+            },
+        ) => c.end == d.end && box_index == b && face == f,
+        _ => false,
     }
 }
 

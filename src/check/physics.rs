@@ -52,13 +52,6 @@ fn indices_ok(ctx: &Ctx, f: &ContactForce) -> bool {
     f.box_index < ctx.box_count() && Ctx::face_ok(f.face) && f.unit < ctx.unit_count()
 }
 
-fn kind_name(k: ContactKind) -> &'static str {
-    match k {
-        ContactKind::Arm => "arm",
-        ContactKind::Leg => "leg",
-    }
-}
-
 pub(crate) fn forces(ctx: &Ctx, acc: &mut Acc) {
     let lim = &ctx.s.limits;
     for (t, step) in ctx.steps().iter().enumerate() {
@@ -70,7 +63,7 @@ pub(crate) fn forces(ctx: &Ctx, acc: &mut Acc) {
             let at = |what: String| {
                 format!(
                     "knot {t}, force {k} ({} of unit {} on box {} face {}): {what}",
-                    kind_name(f.kind),
+                    f.kind.name(),
                     f.unit,
                     f.box_index,
                     FACE_NAMES[f.face]
@@ -101,6 +94,9 @@ pub(crate) fn forces(ctx: &Ctx, acc: &mut Acc) {
                         ))
                     });
                 }
+                (ContactKind::Mount, _) => acc.add(f64::INFINITY, || {
+                    at("a mount carries no force (no force entry allowed)".into())
+                }),
                 (ContactKind::Leg, tau) => {
                     let n = tau.map_or(0.0, norm);
                     acc.add(n, || {
@@ -163,6 +159,7 @@ pub(crate) fn moments(ctx: &Ctx, acc: &mut Acc) {
                             add(cross(o, f.force), f.latch_moment.unwrap_or([0.0; 3])),
                         );
                     }
+                    ContactKind::Mount => {}
                     ContactKind::Leg => {
                         let Some(e) = box_end(&step.units, f) else {
                             continue;

@@ -130,7 +130,8 @@ pub fn latch_schedule(plan: &Plan) -> Vec<LatchWeld> {
             for t in 0..=plan.steps.len() {
                 let now = (t < plan.steps.len()).then(|| at(t)).flatten();
                 if let Some((to, first)) = open {
-                    if now != Some(to) {
+                    // A mount that becomes an arm on the same face is one weld.
+                    if !now.is_some_and(|n| n.same_latch(&to)) {
                         welds.push(LatchWeld {
                             name: String::new(),
                             unit: l,

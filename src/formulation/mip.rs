@@ -5,16 +5,23 @@
 //! continuity of connections, and polyhedral relaxations of the kinematics.
 //!
 //! Paper symbols: box mode z_B,i → [`MipVars::box_mode`], unit mode z_L,i →
-//! [`MipVars::unit_mode`], box-anchor connection z_S,2/3 →
+//! [`MipVars::unit_mode`], box-anchor connection z_S,2/3 (and mounts) →
 //! [`MipVars::box_anchor`], wall connection z_W,2 → [`MipVars::wall`],
 //! chaining z_Ac / z_Lc → [`MipVars::chains`], region binaries δ →
 //! [`MipVars::box_region`] / [`MipVars::point_region`], forces f_i →
 //! [`MipVars::force`].
+//!
+//! Mounted mode (DESIGN.md, "Mounted mode") is offered only where it can
+//! matter, see [`offers_mounting`]: elsewhere the MIP has no mount columns
+//! or rows at all, so scenes without a use for it get the same model (and
+//! the same branch-and-bound path) as without the mode.
 
 use super::directions::{directions, inner_scale};
 use super::{BoxMode, Chain, ContactKind, StepModes, UnitMode};
-use crate::model::{chain_length, face_offset, End, World, BOX_FACES, FACE_NORMALS, FRAMES, LINKS};
-use crate::scenario::{GoalMode, Scenario};
+use crate::model::{
+    box_gap, chain_length, face_offset, End, World, BOX_FACES, FACE_NORMALS, FRAMES, LINKS,
+};
+use crate::scenario::{Counted, GoalMode, LatchTo, RuleSubject, RuleTarget, Scenario};
 use crate::solve::{Expr, MipModel, Var};
 
 mod user_rules;
@@ -33,7 +40,7 @@ pub struct BoxAnchorVar {
     pub box_index: usize,
     /// Face.
     pub face: usize,
-    /// Arm (z_S,2) or leg (z_S,3).
+    /// Arm (z_S,2), leg (z_S,3) or mount.
     pub kind: ContactKind,
     /// The binary.
     pub var: Var,
@@ -54,8 +61,9 @@ pub struct MipVars {
     pub box_region: Vec<Vec<Vec<Var>>>,
     /// Region of the whole box at the middle of step t → t+1 `[b][t][r]`.
     pub box_mid_region: Vec<Vec<Vec<Var>>>,
-    /// z_L: one-hot unit mode `[l][t][UnitMode index]`.
-    pub unit_mode: Vec<Vec<[Var; 5]>>,
+    /// z_L: one-hot unit mode `[l][t][UnitMode index]`; without
+    /// [`MipFormulation::mounting`] the [`UnitMode::Mounted`] entry is absent.
+    pub unit_mode: Vec<Vec<Vec<Var>>>,
     /// p_L: joint points `[l][t][j]`.
     pub point: Vec<Vec<[Var3; FRAMES]>>,
     /// δ_L: region of each joint point `[l][t][j][r]`.
@@ -64,7 +72,7 @@ pub struct MipVars {
     pub ground_contact: Vec<Vec<[Var; 2]>>,
     /// z_W,2: `(unit, end, anchor, var)` per knot.
     pub wall: Vec<Vec<(usize, End, usize, Var)>>,
-    /// z_S,2 / z_S,3 per knot.
+    /// z_S,2 / z_S,3 (and mounts) per knot, in the same order at every knot.
     pub box_anchor: Vec<Vec<BoxAnchorVar>>,
     /// z_Ac / z_Lc per knot.
     pub chains: Vec<Vec<(Chain, Var)>>,
@@ -84,6 +92,92 @@ pub struct MipFormulation {
     pub vars: MipVars,
     /// Number of knots.
     pub horizon: usize,
+    /// Whether the model carries mounted mode ([`offers_mounting`]).
+    pub mounting: bool,
+}
+
+impl MipVars {
+    /// The binary of unit `l` being in mode `m` at knot `t`, if the model has
+    /// one (a mode the model does not carry is 0).
+    pub fn unit_mode_var(&self, l: usize, t: usize, m: UnitMode) -> Option<Var> {
+        self.unit_mode[l][t].get(m.index()).copied()
+    }
+}
+
+/// The floors a free unit can drive onto: those its start region touches,
+/// and from there any floor within one step of ground travel (its base is
+/// on a floor at every free knot and moves at most ground_speed·Δt).
+pub fn drivable_floors(s: &Scenario, world: &World) -> Vec<bool> {
+    let n = world.regions.len();
+    let stride = s.limits.ground_speed * s.step_durations().iter().cloned().fold(0.0, f64::max);
+    let start = world.start_region.bounds();
+    let mut drivable: Vec<bool> = (0..n)
+        .map(|r| {
+            world
+                .floor_bounds(r)
+                .is_some_and(|f| box_gap(f, start) <= 1e-9)
+        })
+        .collect();
+    let mut changed = true;
+    while changed {
+        changed = false;
+        for r in 0..n {
+            let Some(f) = world.floor_bounds(r) else {
+                continue;
+            };
+            let near = (0..n).any(|q| {
+                drivable[q]
+                    && world
+                        .floor_bounds(q)
+                        .is_some_and(|g| box_gap(f, g) <= stride)
+            });
+            if near && !drivable[r] {
+                drivable[r] = true;
+                changed = true;
+            }
+        }
+    }
+    drivable
+}
+
+/// Whether the MIP of `s` carries mounted mode. A mounted unit exerts no
+/// force; it is the way to latch a box first and a wall anchor second, which
+/// adds reach only for an anchor a free unit cannot latch from where it
+/// stands: one farther than the chain length from every floor it can drive
+/// onto ([`drivable_floors`]). Where every anchor is within that reach, a
+/// wall-first latch makes every arm a mount-first one would, and the mode is
+/// left out, unless a user rule names it (`mounted` mode or a `mount`
+/// contact).
+pub fn offers_mounting(s: &Scenario, world: &World) -> bool {
+    let reach = chain_length(&s.robot);
+    let drivable = drivable_floors(s, world);
+    let high = s
+        .anchors
+        .iter()
+        .any(|a| world.floor_distance(a.position, |r| drivable[r]) > reach);
+    let named = s
+        .mode_rules("scenario")
+        .unwrap_or_default()
+        .iter()
+        .any(|r| {
+            let mode = |t: &RuleTarget| matches!(t, RuleTarget::Unit(_, UnitMode::Mounted));
+            r.when.as_ref().is_some_and(mode)
+                || match &r.subject {
+                    RuleSubject::UnitModes(_, ms) => ms.contains(&UnitMode::Mounted),
+                    RuleSubject::Count { counted, .. } => {
+                        *counted == Counted::Mode(UnitMode::Mounted)
+                    }
+                    RuleSubject::Latch(p) => matches!(
+                        p.to,
+                        LatchTo::Box {
+                            contact: Some(ContactKind::Mount),
+                            ..
+                        }
+                    ),
+                    RuleSubject::BoxModes(..) | RuleSubject::Gait(_) => false,
+                }
+        });
+    high || named
 }
 
 /// Adds |e| ≤ m·(1 − active) (two rows): e = 0 whenever `active` = 1.
@@ -115,6 +209,7 @@ impl MipFormulation {
             v: MipVars::default(),
             dt: s.step_durations(),
             horizon: s.horizon,
+            mounting: offers_mounting(s, world),
         };
         b.stage("variables", Builder::variables);
         b.stage("logic", Builder::logic);
@@ -129,6 +224,7 @@ impl MipFormulation {
             model: b.m,
             vars: b.v,
             horizon: s.horizon,
+            mounting: b.mounting,
         }
     }
 
@@ -229,6 +325,8 @@ struct Builder<'a> {
     v: MipVars,
     dt: Vec<f64>,
     horizon: usize,
+    /// [`offers_mounting`].
+    mounting: bool,
 }
 
 impl Builder<'_> {
@@ -347,13 +445,19 @@ impl Builder<'_> {
             self.v.box_region.push(reg);
             self.v.box_mid_region.push(Vec::new());
         }
+        let unit_modes = if self.mounting {
+            UnitMode::ALL.len()
+        } else {
+            UnitMode::ALL.len() - 1
+        };
+        let kinds = self.contact_kinds();
         for _ in 0..l_n {
             let mut modes = Vec::new();
             let mut pts = Vec::new();
             let mut reg = Vec::new();
             let mut contact = Vec::new();
             for _ in 0..t_n {
-                modes.push(std::array::from_fn(|_| self.m.binary()));
+                modes.push((0..unit_modes).map(|_| self.m.binary()).collect());
                 pts.push(std::array::from_fn(|_| self.point3()));
                 reg.push(
                     (0..FRAMES)
@@ -378,7 +482,7 @@ impl Builder<'_> {
                     }
                     for b in 0..b_n {
                         for face in 0..BOX_FACES {
-                            for kind in [ContactKind::Arm, ContactKind::Leg] {
+                            for &kind in &kinds {
                                 boxc.push(BoxAnchorVar {
                                     unit: l,
                                     end: e,
@@ -433,6 +537,16 @@ impl Builder<'_> {
         }
     }
 
+    /// The contact kinds of box-anchor binaries: arm and leg, and mount
+    /// when the model offers mounting.
+    fn contact_kinds(&self) -> Vec<ContactKind> {
+        let mut kinds = vec![ContactKind::Arm, ContactKind::Leg];
+        if self.mounting {
+            kinds.push(ContactKind::Mount);
+        }
+        kinds
+    }
+
     /// All connection binaries touching unit l's end e at knot t.
     fn end_connections(&self, t: usize, l: usize, e: End) -> Vec<Var> {
         let mut out: Vec<Var> = self.v.wall[t]
@@ -482,9 +596,12 @@ impl Builder<'_> {
             .collect()
     }
 
-    /// Logic rules 1–12 of the paper and the capacity rules of ends and anchors.
+    /// Logic rules 1–12 of the paper and the capacity rules of ends and
+    /// anchors; rule 12 as DESIGN.md reads it with mounted mode: a stable box
+    /// hosts no arm or leg, only mounted units, and a mounted unit sits on a
+    /// stable box.
     fn logic(&mut self) {
-        use ContactKind::{Arm, Leg};
+        use ContactKind::{Arm, Leg, Mount};
         let (t_n, l_n, b_n) = (self.horizon, self.units(), self.boxes());
         const ARM: usize = 1;
         const ADD_ARM: usize = 2;
@@ -516,7 +633,7 @@ impl Builder<'_> {
                 // A unit holds at most one box anchor (paper: Σ_b Σ_s z_S ≤ 1).
                 let held = self.box_conns(t, |c| c.unit == l);
                 self.m.le(sum_vars(&held) - 1.0);
-                let mode = self.v.unit_mode[l][t];
+                let mode = self.v.unit_mode[l][t].clone();
                 // Rule 3: leg connection ⇒ unit in leg mode.
                 for c in self.box_conns(t, |c| c.unit == l && c.kind == Leg) {
                     self.m.le(c - mode[LEG]);
@@ -527,6 +644,12 @@ impl Builder<'_> {
                 // Rule 6: arm connection ⇒ unit in arm or add-arm mode.
                 for c in self.box_conns(t, |c| c.unit == l && c.kind == Arm) {
                     self.m.le(c - mode[ARM] - mode[ADD_ARM]);
+                }
+                // Mounted mode ⇔ exactly one mount connection (its other end
+                // holds nothing: walls need arm mode, chains arm/leg modes).
+                if let Some(mounted) = self.v.unit_mode_var(l, t, UnitMode::Mounted) {
+                    let mounts = self.box_conns(t, |c| c.unit == l && c.kind == Mount);
+                    self.m.eq(sum_vars(&mounts) - mounted);
                 }
                 // Rule 7: arm mode ⇒ exactly one wall/ground anchor (rule 8 below
                 // makes wall latches imply arm mode).
@@ -565,8 +688,8 @@ impl Builder<'_> {
             // Rule 10: chain ⇒ leader in arm/add-arm (leg/add-leg), follower add-arm (add-leg).
             let chains = self.v.chains[t].clone();
             for (c, var) in chains {
-                let lead = self.v.unit_mode[c.leader][t];
-                let fol = self.v.unit_mode[c.follower][t];
+                let lead = self.v.unit_mode[c.leader][t].clone();
+                let fol = self.v.unit_mode[c.follower][t].clone();
                 match c.kind {
                     Arm => {
                         self.m.le(var - lead[ARM] - lead[ADD_ARM]);
@@ -576,6 +699,8 @@ impl Builder<'_> {
                         self.m.le(var - lead[LEG] - lead[ADD_LEG]);
                         self.m.le(var - fol[ADD_LEG]);
                     }
+                    // Chains are arm or leg chains only ([`Builder::variables`]).
+                    Mount => {}
                 }
                 let n = l_n as f64;
                 // depth[follower] ≥ depth[leader] + 1 when chained.
@@ -604,9 +729,17 @@ impl Builder<'_> {
                     for &lg in &legs {
                         self.m.le(lg - mode[QUAD]);
                     }
-                    // Rule 12: stable or free ⇒ anchors empty.
-                    self.m
-                        .le(sum_vars(&users) + mode[STABLE] + mode[FREE] - 1.0);
+                    // Rule 12: stable or free ⇒ no arm or leg on the anchor.
+                    let held = self.box_conns(t, |c| {
+                        c.box_index == b && c.face == face && c.kind.carries_force()
+                    });
+                    self.m.le(sum_vars(&held) + mode[STABLE] + mode[FREE] - 1.0);
+                    // … and a mount only while the box is stable.
+                    let mounts = self
+                        .box_conns(t, |c| c.box_index == b && c.face == face && c.kind == Mount);
+                    if !mounts.is_empty() {
+                        self.m.le(sum_vars(&mounts) - mode[STABLE]);
+                    }
                 }
                 // Rule 5: manipulated ⇒ at least one arm connection.
                 let arms = self.box_conns(t, |c| c.box_index == b && c.kind == Arm);
@@ -905,7 +1038,10 @@ impl Builder<'_> {
                         moment[k] += Expr::from(tau[k]);
                     }
                     let f = self.v.force[b][face][t];
-                    let conns = self.box_conns(t, |c| c.box_index == b && c.face == face);
+                    // Mounts carry no force.
+                    let conns = self.box_conns(t, |c| {
+                        c.box_index == b && c.face == face && c.kind.carries_force()
+                    });
                     let legs = self.box_conns(t, |c| {
                         c.box_index == b && c.face == face && c.kind == ContactKind::Leg
                     });
@@ -995,23 +1131,42 @@ impl Builder<'_> {
     }
 
     /// Continuity: a connection made at t is kept for n knots (or to the end).
+    /// A mount may become the arm of the same latch (unit end on box face)
+    /// at any knot: its series is mount + that arm binary.
     fn continuity(&mut self) {
         let n = self.s.limits.continuity;
         let t_n = self.horizon;
         if n <= 1 {
             return;
         }
-        let series: Vec<Vec<Var>> = {
+        let series: Vec<Vec<Expr>> = {
             let mut s = Vec::new();
             let count_w = self.v.wall[0].len();
             for i in 0..count_w {
-                s.push((0..t_n).map(|t| self.v.wall[t][i].3).collect());
+                s.push((0..t_n).map(|t| self.v.wall[t][i].3.into()).collect());
             }
             for i in 0..self.v.box_anchor[0].len() {
-                s.push((0..t_n).map(|t| self.v.box_anchor[t][i].var).collect());
+                s.push(
+                    (0..t_n)
+                        .map(|t| {
+                            let c = self.v.box_anchor[t][i];
+                            let mut e = Expr::from(c.var);
+                            if c.kind == ContactKind::Mount {
+                                for v in self.box_conns(t, |a| {
+                                    a.kind == ContactKind::Arm
+                                        && (a.unit, a.end, a.box_index, a.face)
+                                            == (c.unit, c.end, c.box_index, c.face)
+                                }) {
+                                    e += Expr::from(v);
+                                }
+                            }
+                            e
+                        })
+                        .collect(),
+                );
             }
             for i in 0..self.v.chains[0].len() {
-                s.push((0..t_n).map(|t| self.v.chains[t][i].1).collect());
+                s.push((0..t_n).map(|t| self.v.chains[t][i].1.into()).collect());
             }
             s
         };
@@ -1022,9 +1177,9 @@ impl Builder<'_> {
                         break;
                     }
                     // c[t+k] ≥ c[t] − c[t−1]
-                    let mut e = Expr::from(c[t + k]) - c[t];
+                    let mut e = c[t + k].clone() - c[t].clone();
                     if t > 0 {
-                        e += Expr::from(c[t - 1]);
+                        e += c[t - 1].clone();
                     }
                     self.m.ge(e);
                 }

@@ -64,16 +64,21 @@ pub enum UnitMode {
     Leg,
     /// z_L,5: latched to the foot of a leg (or add-leg), extends it.
     AddLeg,
+    /// Not in the paper (DESIGN.md, "Mounted mode"): latched by one end to
+    /// a side face of a *stable* box, which serves as its base; the other
+    /// end is free (it may be reaching for a wall anchor). Carries no force.
+    Mounted,
 }
 
 impl UnitMode {
-    /// All unit modes in the paper's order.
-    pub const ALL: [UnitMode; 5] = [
+    /// All unit modes: the paper's order, then [`UnitMode::Mounted`].
+    pub const ALL: [UnitMode; 6] = [
         UnitMode::Free,
         UnitMode::Arm,
         UnitMode::AddArm,
         UnitMode::Leg,
         UnitMode::AddLeg,
+        UnitMode::Mounted,
     ];
 
     /// Position in [`UnitMode::ALL`] (the MIP's one-hot index).
@@ -89,11 +94,13 @@ impl UnitMode {
             UnitMode::AddArm => "add_arm",
             UnitMode::Leg => "leg",
             UnitMode::AddLeg => "add_leg",
+            UnitMode::Mounted => "mounted",
         }
     }
 }
 
-/// Whether a box-anchor connection carries an arm or a leg (z_S,2 / z_S,3).
+/// Whether a box-anchor connection carries an arm or a leg (z_S,2 / z_S,3),
+/// or mounts a unit on a stable box.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ContactKind {
@@ -101,6 +108,24 @@ pub enum ContactKind {
     Arm,
     /// The unit carries the box as a leg.
     Leg,
+    /// The unit uses the (stable) box as its base: no force, no moment.
+    Mount,
+}
+
+impl ContactKind {
+    /// snake_case name (as in scenario files and plan.json).
+    pub fn name(self) -> &'static str {
+        match self {
+            ContactKind::Arm => "arm",
+            ContactKind::Leg => "leg",
+            ContactKind::Mount => "mount",
+        }
+    }
+
+    /// Whether the contact transmits force to the box (arms and legs do).
+    pub fn carries_force(self) -> bool {
+        self != ContactKind::Mount
+    }
 }
 
 /// What an end of a unit is latched to.
@@ -119,7 +144,7 @@ pub enum Target {
         box_index: usize,
         /// Face index (0..4: +x, −x, +y, −y).
         face: usize,
-        /// Arm or leg.
+        /// Arm, leg or mount.
         contact: ContactKind,
     },
     /// An end of another unit (add-arm / add-leg chaining, z_Ac / z_Lc).
@@ -129,6 +154,28 @@ pub enum Target {
         /// Which of its ends.
         end: EndName,
     },
+}
+
+impl Target {
+    /// Whether `self` and `other` are the same physical latch: equal, or the
+    /// same box face held with another contact kind (a mount become an arm).
+    pub fn same_latch(&self, other: &Target) -> bool {
+        match (*self, *other) {
+            (
+                Target::BoxAnchor {
+                    box_index: a,
+                    face: f,
+                    ..
+                },
+                Target::BoxAnchor {
+                    box_index: b,
+                    face: g,
+                    ..
+                },
+            ) => a == b && f == g,
+            _ => self == other,
+        }
+    }
 }
 
 /// Serializable unit end.

@@ -403,6 +403,11 @@ impl<'a> NlpBuilder<'a> {
             let sg = end_sign(e);
             let xe = kv.axes[l][e.link()];
             self.fix3(xe, [-sg * n[0], -sg * n[1], -sg * n[2]]);
+            if !kind.carries_force() {
+                // Mounted: pinned to the face centre, the end link pointing
+                // into the face, and nothing else (the box is stable).
+                continue;
+            }
             let f = self.var3(
                 -fmax,
                 fmax,
@@ -650,7 +655,8 @@ impl<'a> NlpBuilder<'a> {
             let mut moment: Vec3 = [Expr::zero(), Expr::zero(), Expr::zero()];
             let mut any = false;
             for face in 0..BOX_FACES {
-                let Some((l, e, kind)) = modes.holder(b, face) else {
+                let Some((l, e, kind)) = modes.holder(b, face).filter(|h| h.2.carries_force())
+                else {
                     continue;
                 };
                 let f = kv.forces[&(b, face, l)];
@@ -670,6 +676,7 @@ impl<'a> NlpBuilder<'a> {
                             moment[k] += m[k].clone() + tau[k];
                         }
                     }
+                    ContactKind::Mount => {}
                     ContactKind::Leg => {
                         let (fu, fe) = modes.foot(l, e);
                         let standing = modes.ground_contact[fu][fe.index()];

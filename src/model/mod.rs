@@ -179,10 +179,79 @@ impl World {
         }
     }
 
+    /// Distance from `p` to the nearest floor (the bottom face of a ground
+    /// region) among the regions `among` accepts, m; infinite if none.
+    pub fn floor_distance(&self, p: [f64; 3], among: impl Fn(usize) -> bool) -> f64 {
+        let mut best = f64::INFINITY;
+        for (r, (region, floor)) in self.regions.iter().zip(&self.floors).enumerate() {
+            let Some(z) = *floor else { continue };
+            if !among(r) {
+                continue;
+            }
+            let on_floor = [p[0], p[1], z];
+            if region.contains(on_floor, 1e-9) {
+                best = best.min((p[2] - z).abs());
+                continue;
+            }
+            // Outside the floor polygon: the nearest point is on its boundary.
+            for face in region.faces() {
+                if face.iter().any(|v| (v[2] - z).abs() > 1e-9) {
+                    continue;
+                }
+                for (i, &a) in face.iter().enumerate() {
+                    let b = face[(i + 1) % face.len()];
+                    best = best.min(segment_distance(p, a, b));
+                }
+            }
+        }
+        best
+    }
+
+    /// Axis-aligned bounds of the floor face of region `r` (`None` for an
+    /// air region).
+    pub fn floor_bounds(&self, r: usize) -> Option<([f64; 3], [f64; 3])> {
+        let z = self.floors[r]?;
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for v in self.regions[r]
+            .vertices
+            .iter()
+            .filter(|v| (v[2] - z).abs() <= 1e-9)
+        {
+            for k in 0..3 {
+                lo[k] = lo[k].min(v[k]);
+                hi[k] = hi[k].max(v[k]);
+            }
+        }
+        Some((lo, hi))
+    }
+
     /// The largest extent of the workspace along any axis, m.
     pub fn extent(&self) -> f64 {
         (0..3)
             .map(|k| self.bounds.1[k] - self.bounds.0[k])
             .fold(0.0, f64::max)
     }
+}
+
+/// Distance from `p` to the segment `a`–`b`.
+fn segment_distance(p: [f64; 3], a: [f64; 3], b: [f64; 3]) -> f64 {
+    let ab = sub(b, a);
+    let len2 = dot(ab, ab);
+    let u = if len2 > 0.0 {
+        (dot(sub(p, a), ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let q = [a[0] + u * ab[0], a[1] + u * ab[1], a[2] + u * ab[2]];
+    let d = sub(p, q);
+    dot(d, d).sqrt()
+}
+
+/// Euclidean distance between two axis-aligned boxes (0 when they touch).
+pub fn box_gap(a: ([f64; 3], [f64; 3]), b: ([f64; 3], [f64; 3])) -> f64 {
+    (0..3)
+        .map(|k| (a.0[k] - b.1[k]).max(b.0[k] - a.1[k]).max(0.0).powi(2))
+        .sum::<f64>()
+        .sqrt()
 }

@@ -278,7 +278,12 @@ pub fn latch_events(plan: &Plan, l: usize) -> Vec<LatchEvent> {
         let now = step.units.get(l);
         for end in End::BOTH {
             let (was, is) = (conn(before, end), conn(now, end));
-            if was == is {
+            // A mount that becomes an arm on the same face stays latched.
+            let same = match (&was, &is) {
+                (Some(w), Some(i)) => w.same_latch(i),
+                (w, i) => w == i,
+            };
+            if same {
                 continue;
             }
             let mut push = |event, to: &Target| {

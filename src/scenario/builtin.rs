@@ -23,6 +23,7 @@ const BUILTINS: &[BuiltinScenario] = builtins!(
     "light-box",
     "heavy-box",
     "heavy-box-forced-arms",
+    "hardware-lift",
 );
 
 /// Looks up a built-in scenario by name.

@@ -38,7 +38,7 @@ pub struct UserRule {
     pub box_name: Option<String>,
     /// One mode: a box mode (`stable`, `free`, `manipulated`,
     /// `quadruped_body`) with `box`, a unit mode (`free`, `arm`, `add_arm`,
-    /// `leg`, `add_leg`) with `unit`.
+    /// `leg`, `add_leg`, `mounted`) with `unit`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mode: Option<String>,
     /// A set of modes (instead of `mode`): require = allowed set, forbid =
@@ -113,7 +113,7 @@ pub struct LatchTarget {
     /// With `box`: the face 0…3 = +x, −x, +y, −y (default any face).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub face: Option<usize>,
-    /// With `box`: `arm` or `leg` contact (default either).
+    /// With `box`: `arm`, `leg` or `mount` contact (default any).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub contact: Option<ContactKind>,
     /// Another unit (index).
@@ -382,6 +382,7 @@ impl ResolvedRule {
                         contact.map_or("", |c| match c {
                             ContactKind::Arm => " as an arm",
                             ContactKind::Leg => " as a leg",
+                            ContactKind::Mount => " as a mount",
                         })
                     ),
                     LatchTo::Unit { unit, end } => {
@@ -432,7 +433,7 @@ fn parse_name<'de, T: Deserialize<'de>>(name: &'de str) -> Option<T> {
     T::deserialize(d).ok()
 }
 
-const UNIT_MODES: &str = "a unit mode: free, arm, add_arm, leg or add_leg";
+const UNIT_MODES: &str = "a unit mode: free, arm, add_arm, leg, add_leg or mounted";
 const BOX_MODES: &str = "a box mode: stable, free, manipulated or quadruped_body";
 
 /// Field `f` of the rule labelled `label`: `require[0].f`, or

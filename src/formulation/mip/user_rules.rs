@@ -40,11 +40,15 @@ impl Builder<'_> {
         }
     }
 
-    /// The binary of a `when` condition at knot t.
-    fn condition(&self, c: RuleTarget, t: usize) -> Var {
+    /// The value of a `when` condition at knot t: its binary, or 0 for a
+    /// unit mode the model does not carry.
+    fn condition(&self, c: RuleTarget, t: usize) -> Expr {
         match c {
-            RuleTarget::Unit(l, m) => self.v.unit_mode[l][t][m.index()],
-            RuleTarget::Box(b, m) => self.v.box_mode[b][t][m.index()],
+            RuleTarget::Unit(l, m) => self
+                .v
+                .unit_mode_var(l, t, m)
+                .map_or_else(Expr::zero, Expr::from),
+            RuleTarget::Box(b, m) => self.v.box_mode[b][t][m.index()].into(),
         }
     }
 
@@ -65,11 +69,11 @@ impl Builder<'_> {
         // z: the condition's binary, or the constant 1.
         let z = r
             .when
-            .map_or_else(|| Expr::from(1.0), |c| Expr::from(self.condition(c, t)));
+            .map_or_else(|| Expr::from(1.0), |c| self.condition(c, t));
         let vars: Vec<Var> = match &r.subject {
             RuleSubject::UnitModes(l, ms) => ms
                 .iter()
-                .map(|m| self.v.unit_mode[*l][t][m.index()])
+                .filter_map(|&m| self.v.unit_mode_var(*l, t, m))
                 .collect(),
             RuleSubject::BoxModes(b, ms) => ms
                 .iter()
@@ -83,9 +87,9 @@ impl Builder<'_> {
             } => {
                 let n = self.units();
                 let members: Vec<Var> = (0..n)
-                    .map(|l| match counted {
-                        Counted::Mode(m) => self.v.unit_mode[l][t][m.index()],
-                        Counted::Swinging => self.swinging(l, t),
+                    .filter_map(|l| match counted {
+                        Counted::Mode(m) => self.v.unit_mode_var(l, t, *m),
+                        Counted::Swinging => Some(self.swinging(l, t)),
                     })
                     .collect();
                 let total = super::sum_vars(&members);
