@@ -28,7 +28,7 @@
 //! (the continuity tests use T = 5, n = 3 and 2 units). The objective is
 //! dropped: only feasibility is asked, so a solver stops at its first point.
 
-use limms::formulation::mip::{MipFormulation, MipVars};
+use limms::formulation::mip::{offers_mounting, MipFormulation, MipVars};
 use limms::formulation::{BoxMode, ContactKind, UnitMode};
 use limms::model::{End, World};
 use limms::scenario::Scenario;
@@ -36,7 +36,7 @@ use limms::solve::cbc::Cbc;
 use limms::solve::highs::Highs;
 use limms::solve::{MipBackend, MipSettings, MipStatus, Var};
 
-use ContactKind::{Arm, Leg};
+use ContactKind::{Arm, Leg, Mount};
 use End::{Base, Tip};
 
 /// The knot at which rules are tested.
@@ -58,7 +58,26 @@ type Fixes = Vec<(Var, f64)>;
 type Case<'a> = (&'a str, &'a dyn Fn(&MipVars) -> Fixes);
 
 fn scenario(horizon: usize, continuity: usize, units: usize) -> Scenario {
-    let text = format!(
+    let text = scenario_text(horizon, continuity, units);
+    Scenario::from_toml(&text, "logic-fixture").expect("fixture scenario is valid")
+}
+
+/// The fixture plus a third wall anchor `high` at (0, −0.8, 1.45): 1.45 m
+/// above the floor, beyond the 0.986 m chain, so the MIP offers mounted mode.
+fn mounting_scenario(units: usize) -> Scenario {
+    let text = scenario_text(3, 1, units)
+        + r#"
+[[anchors]]
+name = "high"
+position = [0.0, -0.8, 1.45]
+normal = [1.0, 0.0, 0.0]
+surface = "wall"
+"#;
+    Scenario::from_toml(&text, "logic-fixture").expect("fixture scenario is valid")
+}
+
+fn scenario_text(horizon: usize, continuity: usize, units: usize) -> String {
+    format!(
         r#"
 name = "logic-fixture"
 horizon = {horizon}
@@ -100,8 +119,7 @@ required = false
 count = {units}
 start_region = {{ min = [1.2, -1.2, 0.0], max = [2.4, 1.2, 0.5] }}
 "#
-    );
-    Scenario::from_toml(&text, "logic-fixture").expect("fixture scenario is valid")
+    )
 }
 
 // ---------------------------------------------------------------- handles
@@ -751,6 +769,155 @@ fn rule_12_stable_or_free_box_has_empty_anchors() {
             ("manipulated box held", &feasible_manip),
             ("stable box, arm holds nothing", &feasible_stable),
         ],
+    );
+}
+
+/// u0 mounted on the box by its base end on the +x face.
+fn mounted(v: &MipVars, l: usize) -> Fixes {
+    vec![
+        on(um(v, l, T, UnitMode::Mounted)),
+        on(anchor(v, T, l, Base, PX, Mount)),
+    ]
+}
+
+#[test]
+fn rule_12_stable_box_hosts_only_mounted_units() {
+    // Mounted mode (DESIGN.md): a stable box hosts no arm or leg, only
+    // mounted units, and a mount needs a stable box.
+    let s = mounting_scenario(2);
+    let feasible_mounted = |v: &MipVars| {
+        let mut f = mounted(v, 0);
+        f.push(on(bm(v, T, BoxMode::Stable)));
+        f
+    };
+    let violating_arm = |v: &MipVars| {
+        let mut f = single_arm(v);
+        f.push(on(bm(v, T, BoxMode::Stable)));
+        f
+    };
+    // u1's arm (from w1) holds the box by its −x face; u0 is mounted on +x.
+    let held = |v: &MipVars| {
+        let mut f = arm_on_wall(v, T, 1, Base, W1);
+        f.push(on(anchor(v, T, 1, Tip, MX, Arm)));
+        f.push(on(bm(v, T, BoxMode::Manipulated)));
+        f
+    };
+    let violating_manipulated = |v: &MipVars| {
+        let mut f = held(v);
+        f.extend(mounted(v, 0));
+        f
+    };
+    // Its twin: the same held box, u0 free.
+    let feasible_held = |v: &MipVars| {
+        let mut f = held(v);
+        f.push(on(um(v, 0, T, UnitMode::Free)));
+        f
+    };
+    let violating_free = |v: &MipVars| {
+        let mut f = mounted(v, 0);
+        f.push(on(bm(v, T, BoxMode::Free)));
+        f
+    };
+    // A mount is a unit in mounted mode, and mounted mode is exactly one mount.
+    let violating_mode = |v: &MipVars| {
+        vec![
+            on(anchor(v, T, 0, Base, PX, Mount)),
+            on(bm(v, T, BoxMode::Stable)),
+            on(um(v, 0, T, UnitMode::Free)),
+        ]
+    };
+    let violating_unlatched = |v: &MipVars| {
+        let mut f = vec![
+            on(um(v, 0, T, UnitMode::Mounted)),
+            on(bm(v, T, BoxMode::Stable)),
+        ];
+        for c in v.box_anchor[T].iter().filter(|c| c.unit == 0) {
+            f.push(off(c.var));
+        }
+        f
+    };
+    check_pairs(
+        "rule 12 (mounted)",
+        &s,
+        &[
+            ("arm on a stable box", &violating_arm),
+            ("mounted on a manipulated box", &violating_manipulated),
+            ("mounted on a free box", &violating_free),
+            ("mount of a free unit", &violating_mode),
+            ("mounted with no mount", &violating_unlatched),
+        ],
+        &[
+            ("mounted on a stable box", &feasible_mounted),
+            ("manipulated box, the other unit free", &feasible_held),
+        ],
+    );
+}
+
+#[test]
+fn mount_binaries_only_where_an_anchor_is_out_of_reach_from_the_floor() {
+    // The fixture's anchors are 0.3 m above the floor: no mount columns,
+    // five unit modes (the model of a scene without a use for mounting is
+    // the one it was before the mode existed).
+    for (s, expect) in [(base(1), false), (mounting_scenario(1), true)] {
+        let world = World::new(&s);
+        let mip = MipFormulation::new(&s, &world);
+        assert_eq!(mip.mounting, expect);
+        let mounts = mip.vars.box_anchor[T]
+            .iter()
+            .filter(|c| c.kind == Mount)
+            .count();
+        assert_eq!(mounts, if expect { 2 * 4 } else { 0 });
+        assert_eq!(mip.vars.unit_mode[0][T].len(), if expect { 6 } else { 5 });
+    }
+    for (name, expect) in [
+        ("throwing", false),
+        ("light-box", false),
+        ("hardware-lift", true),
+    ] {
+        let s = Scenario::load(name).unwrap();
+        let world = World::new(&s);
+        assert_eq!(offers_mounting(&s, &world), expect, "{name}");
+    }
+}
+
+#[test]
+fn continuity_lets_a_mount_become_the_arm_of_the_same_latch() {
+    // T = 4 knots, continuity 3: a mount made at knot 1 may be an arm on the
+    // same face from knot 2 on (the latch stays), but not be dropped.
+    let text = scenario_text(4, 3, 1)
+        + r#"
+[[anchors]]
+name = "high"
+position = [0.0, -0.8, 1.45]
+normal = [1.0, 0.0, 0.0]
+surface = "wall"
+"#;
+    let s = Scenario::from_toml(&text, "logic-fixture").unwrap();
+    let mount = |v: &MipVars| {
+        vec![
+            on(anchor(v, 1, 0, Base, MX, Mount)),
+            on(bm(v, 1, BoxMode::Stable)),
+        ]
+    };
+    let handover = |v: &MipVars| {
+        let mut f = mount(v);
+        f.extend([
+            off(anchor(v, 2, 0, Base, MX, Mount)),
+            on(anchor(v, 2, 0, Base, MX, Arm)),
+            on(wall(v, 2, 0, Tip, W1)),
+        ]);
+        f
+    };
+    let dropped = |v: &MipVars| {
+        let mut f = mount(v);
+        f.push(on(um(v, 0, 2, UnitMode::Free)));
+        f
+    };
+    check_pairs(
+        "continuity (mount)",
+        &s,
+        &[("mount dropped after one knot", &dropped)],
+        &[("mount becomes an arm", &handover)],
     );
 }
 

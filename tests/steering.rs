@@ -478,7 +478,7 @@ fn rules_are_validated_with_field_value_and_valid_values() {
         ),
         (
             "[[require]]\nunit = 1\nmodes = [\"arm\", \"wheel\"]\nsteps = [1, 2]\n",
-            "field `require[0].modes[1]` = \"wheel\" is invalid: expected a unit mode: free, arm, add_arm, leg or add_leg",
+            "field `require[0].modes[1]` = \"wheel\" is invalid: expected a unit mode: free, arm, add_arm, leg, add_leg or mounted",
         ),
         (
             "[[require]]\ncount = \"leg\"\nat_least = 5\nsteps = [1, 2]\n",

@@ -1,0 +1,126 @@
+//! End to end, paper experiment 6 (`scenarios/hardware-lift.toml`): the unit
+//! mounts on the shelved box by its base end, latches its other end to the
+//! wall anchor it cannot reach from the floor, and lifts the box as an arm
+//! holding the face it was mounted on.
+//! Run through the CLI (`limms plan`, `limms check`, `limms export`) and
+//! checked on plan.json and the exported trajectory.
+
+mod common;
+
+use common::{limms, temp_dir};
+use limms::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
+use limms::model::{corner_offsets, Polytope};
+use limms::output::plan::{Connection, Plan};
+
+/// The knots, in order, at which unit 0 holds a connection matching `pred`.
+fn knots(p: &Plan, pred: impl Fn(UnitMode, &[Connection]) -> bool) -> Vec<usize> {
+    p.steps
+        .iter()
+        .enumerate()
+        .filter(|(_, st)| pred(st.units[0].mode, &st.units[0].connections))
+        .map(|(t, _)| t)
+        .collect()
+}
+
+fn has(cs: &[Connection], end: EndName, pred: impl Fn(&Target) -> bool) -> bool {
+    cs.iter().any(|c| c.end == end && pred(&c.to))
+}
+
+fn on_box(kind: ContactKind) -> impl Fn(&Target) -> bool {
+    move |t| matches!(t, Target::BoxAnchor { box_index: 0, contact, .. } if *contact == kind)
+}
+
+#[test]
+fn the_unit_mounts_by_its_base_then_latches_the_wall_and_lifts_the_box() {
+    let dir = temp_dir("hardware-lift");
+    let out = dir.to_str().unwrap();
+    let (code, stdout, stderr) = limms(&["plan", "hardware-lift", "--out", out, "--quiet"]);
+    assert_eq!(code, 0, "{stdout}{stderr}");
+    let plan_path = dir.join("plan.json");
+    let plan_file = plan_path.to_str().unwrap();
+
+    // Verified twice: the plan's own report and a fresh `limms check`.
+    let p = limms::output::read_plan(&plan_path).unwrap();
+    assert!(
+        p.polish.max_violation_after <= 1e-6,
+        "polish left {}",
+        p.polish.max_violation_after
+    );
+    let (code, stdout, stderr) = limms(&["check", plan_file, "--scenario", "hardware-lift"]);
+    assert_eq!(code, 0, "{stdout}{stderr}");
+
+    // The box is lifted into the goal: every corner inside, the centre at
+    // least 0.15 m above its start.
+    let s = &p.scenario;
+    let last = p.steps.last().unwrap();
+    let goal = Polytope::from_shape(&s.boxes[0].goal.shape).unwrap();
+    for c in corner_offsets(s.boxes[0].size) {
+        let q = [0, 1, 2].map(|k| last.boxes[0].position[k] + c[k]);
+        assert!(goal.contains(q, 1e-6), "corner {q:?} outside the goal");
+    }
+    let rise = last.boxes[0].position[2] - s.boxes[0].start[2];
+    assert!(rise >= 0.15 - 1e-6, "lifted by {rise} m");
+
+    // Mounted by the base end on the (stable) box at some knot …
+    let mounted = knots(&p, |m, cs| {
+        m == UnitMode::Mounted && has(cs, EndName::Base, on_box(ContactKind::Mount))
+    });
+    let first = *mounted.first().expect("never mounted by its base end");
+    assert_eq!(p.steps[first].boxes[0].mode, BoxMode::Stable);
+    // … then, later, its tip on the wall anchor while its base holds the box
+    // as an arm: the end it was mounted with.
+    let lifting = knots(&p, |m, cs| {
+        m == UnitMode::Arm
+            && has(cs, EndName::Tip, |t| {
+                matches!(t, Target::WallAnchor { anchor: 0 })
+            })
+            && has(cs, EndName::Base, on_box(ContactKind::Arm))
+    });
+    assert!(
+        lifting.iter().any(|&t| t > first),
+        "mounted at {mounted:?}, lifting at {lifting:?}"
+    );
+    // The arm holds the box on the face it was mounted on.
+    let face = |t: usize| match p.steps[t].units[0].connection(limms::model::End::Base) {
+        Some(Target::BoxAnchor { face, .. }) => Some(*face),
+        _ => None,
+    };
+    let t = *lifting.iter().find(|&&t| t > first).unwrap();
+    assert_eq!(p.steps[t].boxes[0].mode, BoxMode::Manipulated);
+    assert_eq!(face(t), face(first), "knot {t}");
+
+    // The single unit's trajectory for the hardware starts and ends at rest.
+    let traj = dir.join("traj");
+    let (code, stdout, stderr) = limms(&[
+        "export",
+        plan_file,
+        "--rate",
+        "100",
+        "--out",
+        traj.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{stdout}{stderr}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(traj.join("trajectory.json")).unwrap())
+            .unwrap();
+    let units = json["units"].as_array().unwrap();
+    assert_eq!(units.len(), 1);
+    let samples = units[0]["samples"].as_array().unwrap();
+    let duration: f64 = s.step_durations().iter().sum();
+    assert_eq!(samples.len(), (duration * 100.0).round() as usize + 1);
+    for sample in [&samples[0], samples.last().unwrap()] {
+        for v in sample["velocities"].as_array().unwrap() {
+            assert!(v.as_f64().unwrap().abs() < 1e-12, "{sample}");
+        }
+    }
+    // The base end's first latch is the mount on the box.
+    let events = units[0]["latch_events"].as_array().unwrap();
+    let base = events
+        .iter()
+        .find(|e| e["end"] == "base")
+        .expect("latch events");
+    assert_eq!(base["event"], "latch", "{events:?}");
+    assert_eq!(base["target"]["contact"], "mount", "{events:?}");
+    assert_eq!(base["knot"].as_u64(), Some(first as u64), "{events:?}");
+    assert!(std::path::Path::new(&traj.join("unit0.csv")).exists());
+}
