@@ -630,6 +630,71 @@ fn logic_rules_each_break_alone() {
     );
 }
 
+/// Fixture A with the unit mounted at knot 1 instead of holding: no wall
+/// anchor, its tip on the box's −x face as a mount, the box stable, no force.
+fn plan_mounted() -> Plan {
+    let mut p = plan_a();
+    let st = &mut p.steps[1];
+    st.units[0].mode = UnitMode::Mounted;
+    st.units[0].connections.remove(0);
+    st.units[0].connections[0].to = Target::BoxAnchor {
+        box_index: 0,
+        face: 1,
+        contact: ContactKind::Mount,
+    };
+    st.boxes[0].mode = BoxMode::Stable;
+    st.forces.clear();
+    p
+}
+
+#[test]
+fn rule_12_a_stable_box_hosts_mounted_units_only() {
+    // Mounted on a stable box: allowed (latched at the face centre, the end
+    // link into the face, the box at rest on the floor).
+    assert_passes(&plan_mounted());
+    // Mounted on a manipulated box: rule 12 (and no arm holds it).
+    let mut p = plan_mounted();
+    p.steps[1].boxes[0].mode = BoxMode::Manipulated;
+    let r = assert_only(&p, &["logic"]);
+    assert!(
+        family(&r, "logic")
+            .worst
+            .contains("a mount needs a stable box"),
+        "{}",
+        family(&r, "logic").worst
+    );
+    // An arm on a stable box (the fixture's arm, box stable): rule 12.
+    let mut p = plan_a();
+    p.steps[1].boxes[0].mode = BoxMode::Stable;
+    p.steps[1].forces.clear();
+    let r = assert_only(&p, &["logic"]);
+    assert!(
+        family(&r, "logic").worst.contains("only mounts allowed")
+            || family(&r, "logic").worst.contains("manipulated"),
+        "{}",
+        family(&r, "logic").worst
+    );
+    // A mount by a unit in another mode, and a mounted unit with a second
+    // connection (its other end is free).
+    let mut p = plan_mounted();
+    p.steps[1].units[0].mode = UnitMode::Arm;
+    let r = check_plan(&p, TOL);
+    assert!(failed(&r).contains(&"logic"));
+    let mut p = plan_mounted();
+    let wall = plan_a().steps[1].units[0].connections[0].clone();
+    p.steps[1].units[0].connections.insert(0, wall);
+    let r = check_plan(&p, TOL);
+    assert!(failed(&r).contains(&"logic"));
+    // A force entry of kind mount is malformed.
+    let mut p = plan_mounted();
+    let mut f = plan_a().steps[1].forces[0].clone();
+    f.kind = ContactKind::Mount;
+    f.latch_moment = None;
+    p.steps[1].forces.push(f);
+    let r = check_plan(&p, TOL);
+    assert!(failed(&r).contains(&"forces"));
+}
+
 #[test]
 fn continuity_is_a_minimum_dwell() {
     // T = 3 holding at knots 1 and 2: passes with the default n = 3 (clipped

@@ -62,17 +62,19 @@ fn scenario(horizon: usize, continuity: usize, units: usize) -> Scenario {
     Scenario::from_toml(&text, "logic-fixture").expect("fixture scenario is valid")
 }
 
-/// The fixture plus a third wall anchor `high` at (0, −0.8, 1.45): 1.45 m
-/// above the floor, beyond the 0.986 m chain, so the MIP offers mounted mode.
-fn mounting_scenario(units: usize) -> Scenario {
-    let text = scenario_text(3, 1, units)
-        + r#"
+/// A third wall anchor `high` at (0, −0.8, 1.45): 1.45 m above the floor,
+/// beyond the 0.986 m chain, so the MIP offers mounted mode.
+const HIGH_ANCHOR: &str = r#"
 [[anchors]]
 name = "high"
 position = [0.0, -0.8, 1.45]
 normal = [1.0, 0.0, 0.0]
 surface = "wall"
 "#;
+
+/// The fixture with [`HIGH_ANCHOR`].
+fn mounting_scenario(horizon: usize, continuity: usize, units: usize) -> Scenario {
+    let text = scenario_text(horizon, continuity, units) + HIGH_ANCHOR;
     Scenario::from_toml(&text, "logic-fixture").expect("fixture scenario is valid")
 }
 
@@ -784,7 +786,7 @@ fn mounted(v: &MipVars, l: usize) -> Fixes {
 fn rule_12_stable_box_hosts_only_mounted_units() {
     // Mounted mode (DESIGN.md): a stable box hosts no arm or leg, only
     // mounted units, and a mount needs a stable box.
-    let s = mounting_scenario(2);
+    let s = mounting_scenario(3, 1, 2);
     let feasible_mounted = |v: &MipVars| {
         let mut f = mounted(v, 0);
         f.push(on(bm(v, T, BoxMode::Stable)));
@@ -858,7 +860,7 @@ fn mount_binaries_only_where_an_anchor_is_out_of_reach_from_the_floor() {
     // The fixture's anchors are 0.3 m above the floor: no mount columns,
     // five unit modes (the model of a scene without a use for mounting is
     // the one it was before the mode existed).
-    for (s, expect) in [(base(1), false), (mounting_scenario(1), true)] {
+    for (s, expect) in [(base(1), false), (mounting_scenario(3, 1, 1), true)] {
         let world = World::new(&s);
         let mip = MipFormulation::new(&s, &world);
         assert_eq!(mip.mounting, expect);
@@ -884,15 +886,7 @@ fn mount_binaries_only_where_an_anchor_is_out_of_reach_from_the_floor() {
 fn continuity_lets_a_mount_become_the_arm_of_the_same_latch() {
     // T = 4 knots, continuity 3: a mount made at knot 1 may be an arm on the
     // same face from knot 2 on (the latch stays), but not be dropped.
-    let text = scenario_text(4, 3, 1)
-        + r#"
-[[anchors]]
-name = "high"
-position = [0.0, -0.8, 1.45]
-normal = [1.0, 0.0, 0.0]
-surface = "wall"
-"#;
-    let s = Scenario::from_toml(&text, "logic-fixture").unwrap();
+    let s = mounting_scenario(4, 3, 1);
     let mount = |v: &MipVars| {
         vec![
             on(anchor(v, 1, 0, Base, MX, Mount)),
