@@ -24,6 +24,7 @@ const BUILTINS: &[BuiltinScenario] = builtins!(
     "heavy-box",
     "heavy-box-forced-arms",
     "quadruped-walk",
+    "hardware-lift",
 );
 
 /// Looks up a built-in scenario by name.
