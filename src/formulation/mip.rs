@@ -298,7 +298,7 @@ impl MipFormulation {
                     }
                 }
                 for l in 0..v.unit_mode.len() {
-                    out.extend(v.unit_mode[l][t]);
+                    out.extend(&v.unit_mode[l][t]);
                     out.extend(v.point_region[l][t].iter().flatten());
                     out.extend(v.ground_contact[l][t]);
                 }
