@@ -136,50 +136,35 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                             .or_default()
                             .push((l, c.end, contact));
                         let bm = boxes.get(box_index).map(|b| b.mode);
-                        match contact {
-                            ContactKind::Leg => {
-                                acc.rule(bm.is_some() && bm != Some(BoxMode::QuadrupedBody), || {
-                                    at(format!(
-                                        "{}: a leg connection needs a quadruped_body box (box is {})",
-                                        conn(),
-                                        bm.map(box_mode_name).unwrap_or("?")
-                                    ))
-                                });
-                                acc.rule(u.mode != UnitMode::Leg, || {
-                                    at(format!(
-                                        "{}: a leg connection needs a unit in leg mode",
-                                        conn()
-                                    ))
-                                });
-                            }
-                            ContactKind::Arm => {
-                                acc.rule(bm.is_some() && bm != Some(BoxMode::Manipulated), || {
-                                    at(format!(
-                                        "{}: an arm connection needs a manipulated box (box is {})",
-                                        conn(),
-                                        bm.map(box_mode_name).unwrap_or("?")
-                                    ))
-                                });
-                                acc.rule(!is_arm_family(u.mode), || {
-                                    at(format!(
-                                        "{}: an arm connection needs a unit in arm or add_arm mode",
-                                        conn()
-                                    ))
-                                });
-                            }
-                            ContactKind::Mount => {
-                                acc.rule(bm.is_some() && bm != Some(BoxMode::Stable), || {
-                                    at(format!(
-                                        "{}: a mount needs a stable box (box is {})",
-                                        conn(),
-                                        bm.map(box_mode_name).unwrap_or("?")
-                                    ))
-                                });
-                                acc.rule(u.mode != UnitMode::Mounted, || {
-                                    at(format!("{}: a mount needs a unit in mounted mode", conn()))
-                                });
-                            }
-                        }
+                        // The box mode and unit mode each contact kind needs.
+                        let (needs_box, box_rule, unit_ok, unit_rule) = match contact {
+                            ContactKind::Leg => (
+                                BoxMode::QuadrupedBody,
+                                "a leg connection needs a quadruped_body box",
+                                u.mode == UnitMode::Leg,
+                                "a leg connection needs a unit in leg mode",
+                            ),
+                            ContactKind::Arm => (
+                                BoxMode::Manipulated,
+                                "an arm connection needs a manipulated box",
+                                is_arm_family(u.mode),
+                                "an arm connection needs a unit in arm or add_arm mode",
+                            ),
+                            ContactKind::Mount => (
+                                BoxMode::Stable,
+                                "a mount needs a stable box",
+                                u.mode == UnitMode::Mounted,
+                                "a mount needs a unit in mounted mode",
+                            ),
+                        };
+                        acc.rule(bm.is_some() && bm != Some(needs_box), || {
+                            at(format!(
+                                "{}: {box_rule} (box is {})",
+                                conn(),
+                                bm.map(box_mode_name).unwrap_or("?")
+                            ))
+                        });
+                        acc.rule(!unit_ok, || at(format!("{}: {unit_rule}", conn())));
                     }
                     Target::Unit { unit: m, end: f } => {
                         acc.rule(m == l, || at(format!("{}: latched to itself", conn())));
