@@ -8,6 +8,7 @@
 //! `$LIMMS_CHROMIUM`, else the first of `chromium`, `chromium-browser`,
 //! `google-chrome` on PATH.
 
+#[path = "integration/common/mod.rs"]
 mod common;
 
 use std::io::Read;

@@ -3,7 +3,7 @@
 
     replay.py SCENE.xml PLAN.json [--report REPORT.json]
 
-Run by tests/mujoco.rs in a venv with the pinned `mujoco` (requirements.txt).
+Run by tests/integration/mujoco.rs in a venv with the pinned `mujoco` (requirements.txt).
 It checks, and exits 1 if any check fails:
 
 1. the MJCF compiles, with one keyframe `knot<t>` per plan knot at its time;
@@ -27,7 +27,7 @@ the box by an extra g h T / 2 after a flight of T seconds, and a contact is
 seen up to one step late, |v| h further along. The bound asserted is
 1 mm + |v| h + g h T / 2 with h = FLIGHT_STEP; the distances are reported.
 
-The JSON report lists the measured errors (tests/mujoco.rs reads it).
+The JSON report lists the measured errors (tests/integration/mujoco.rs reads it).
 """
 
 import argparse

@@ -5,11 +5,9 @@
 //! `limms export` (sample counts, CSV shape, latch events, bad input).
 //! Runs on synthetic frames and the committed fixture plan (no planning).
 
-mod common;
-
 use std::f64::consts::PI;
 
-use common::{fixture, limms, temp_dir, FIXTURE};
+use crate::common::{fixture, limms, temp_dir, FIXTURE};
 use limms::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
 use limms::motion::rotation::{from_quaternion, mul, transpose, Axis, IDENTITY};
 use limms::motion::trajectory::{latch_events, Hermite, LatchAction, LatchTarget, CSV_HEADER};

@@ -5,9 +5,7 @@
 //! Run through the CLI (`limms plan`, `limms check`, `limms export`) and
 //! checked on plan.json and the exported trajectory.
 
-mod common;
-
-use common::{limms, temp_dir};
+use crate::common::{limms, temp_dir};
 use limms::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
 use limms::model::{corner_offsets, Polytope};
 use limms::output::plan::{Connection, Plan};

@@ -1,5 +1,5 @@
-//! Helpers shared by the integration tests (`tests/outputs.rs`,
-//! `tests/browser.rs`, `tests/motion.rs`, `tests/interrupt.rs`, …).
+//! Helpers shared by the integration tests (`tests/integration/*.rs`) and
+//! the browser tests (`tests/browser.rs`).
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};

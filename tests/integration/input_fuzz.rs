@@ -42,8 +42,8 @@ fn config() -> Config {
 fn seeds() -> Vec<String> {
     vec![
         builtin("throwing").expect("built-in").toml.to_string(),
-        include_str!("fixtures/scenario-logic.toml").to_string(),
-        include_str!("fixtures/scenario-vertices.toml").to_string(),
+        include_str!("../fixtures/scenario-logic.toml").to_string(),
+        include_str!("../fixtures/scenario-vertices.toml").to_string(),
     ]
 }
 
@@ -434,7 +434,7 @@ fn apply_plan(v: &mut Value, e: &PlanEdit, all: &[String], numeric: &[String]) {
 /// A plan of the built-in `throwing` scenario (minified), written by
 /// `limms plan throwing --time-limit 10`; it passes the checker (max
 /// violation 1e-10), so each mutation starts from a real, feasible plan.
-const PLAN: &str = include_str!("fixtures/throwing-plan.json");
+const PLAN: &str = include_str!("../fixtures/throwing-plan.json");
 
 /// A plan text: 1–3 value edits, or a text edit (truncation, inserted bytes,
 /// a number turned into NaN) of the pretty-printed plan.

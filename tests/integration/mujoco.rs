@@ -5,15 +5,13 @@
 //! needed; `.ci/run` installs python3-venv). The test fails, never skips,
 //! when the venv cannot be made. Runs on the committed fixture plan.
 
-mod common;
-
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-use common::{fixture, limms, temp_dir, FIXTURE};
+use crate::common::{fixture, limms, temp_dir, FIXTURE};
 
-const REQUIREMENTS: &str = include_str!("mujoco/requirements.txt");
+const REQUIREMENTS: &str = include_str!("../mujoco/requirements.txt");
 
 fn script() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/mujoco/replay.py")

@@ -2,13 +2,11 @@
 //! call, writes the best plan so far marked `"complete": false` (whole, as
 //! plan.json is written atomically) and exits with code 5.
 
-mod common;
-
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use common::{assert_no_temp_files, temp_dir};
+use crate::common::{assert_no_temp_files, temp_dir};
 
 #[test]
 fn sigint_writes_the_best_plan_so_far_and_exits_5() {

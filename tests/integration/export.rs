@@ -2,14 +2,12 @@
 //! `urdf-rs` against the robot config and, through its own joint
 //! transforms, against the plan's frames; the MJCF's structure (keyframes,
 //! bodies, latch schedule, escaped names); bad input. Runs on the committed
-//! fixture plan (no planning). The MuJoCo replay is tests/mujoco.rs.
-
-mod common;
+//! fixture plan (no planning). The MuJoCo replay is tests/integration/mujoco.rs.
 
 use std::collections::BTreeSet;
 use std::path::Path;
 
-use common::{fixture, limms, temp_dir, FIXTURE};
+use crate::common::{fixture, limms, temp_dir, FIXTURE};
 use limms::export::mjcf::{latch_schedule, scene};
 use limms::export::urdf::{box_urdf, unit_urdf, UNIT_FILE};
 use limms::export::LINK_RADIUS;

@@ -3,9 +3,7 @@
 //! with the scenario. The figures themselves are measured by the bench,
 //! not asserted here.
 
-mod common;
-
-use common::{limms, temp_dir};
+use crate::common::{limms, temp_dir};
 
 #[test]
 fn bench_prints_the_table_and_writes_the_json_report() {

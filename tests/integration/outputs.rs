@@ -3,11 +3,9 @@
 //! viewer is one self-contained page, and `limms render` fails cleanly on
 //! bad input. Runs on the committed fixture plan (no planning).
 
-mod common;
-
 use std::path::Path;
 
-use common::{assert_no_temp_files, decode_png, fixture, limms, std_dev, temp_dir, FIXTURE};
+use crate::common::{assert_no_temp_files, decode_png, fixture, limms, std_dev, temp_dir, FIXTURE};
 use limms::output::plots::{convergence_series, force_series, CONVERGENCE_SIZE, FORCES_SIZE};
 
 #[test]

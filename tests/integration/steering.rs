@@ -3,7 +3,7 @@
 //! in the scenario file and as `--require` / `--forbid` flags.
 //!
 //! Each rule kind is shown three ways:
-//! - MIP: on the small world of `tests/logic_rules.rs` (one room, wall
+//! - MIP: on the small world of `tests/integration/logic_rules.rs` (one room, wall
 //!   anchors w1/w2, a 0.5 kg box at (0.7, 0, 0.15), 1–4 units, Δt = 1 s,
 //!   goal only a cost, no objective: a feasibility question), the solved
 //!   MIP honours the rule (read with `MipFormulation::step_modes`), and the
@@ -41,7 +41,7 @@ const FIXTURE_PLAN: &str = concat!(
 /// wall anchors w1, w2, a 0.5 kg box) with `horizon` knots, `units` units,
 /// continuity 1 and `rules` (TOML appended at the end of the file).
 fn world_text(horizon: usize, units: usize, rules: &str) -> String {
-    let text = include_str!("fixtures/scenario-logic.toml")
+    let text = include_str!("../fixtures/scenario-logic.toml")
         .replace("horizon = 3", &format!("horizon = {horizon}"))
         .replace("continuity = 2", "continuity = 1")
         .replace("count = 2", &format!("count = {units}"));
@@ -166,7 +166,7 @@ fn latch_rules_are_honoured_by_the_mip() {
         m2.box_anchor
     );
     // Violations: unit 0's base on no wall anchor at knot 1; an arm on the
-    // −x face (within reach of w1, see tests/logic_rules.rs).
+    // −x face (within reach of w1, see tests/integration/logic_rules.rs).
     assert!(solve(&s, &|v| {
         v.wall[1]
             .iter()

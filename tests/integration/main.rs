@@ -1,0 +1,26 @@
+//! The integration tests, one module per area, built as one test binary:
+//! one link instead of one per file, and libtest spreads every test over the
+//! same worker threads. `cargo test --release --test integration throwing::`
+//! runs one module's tests. The browser tests of viewer.html are a separate
+//! binary (`tests/browser.rs`, see Cargo.toml).
+
+mod common;
+
+mod bench;
+mod check;
+mod determinism;
+mod export;
+mod hardware_lift;
+mod input_fuzz;
+mod interrupt;
+mod kinematics;
+mod logic_rules;
+mod motion;
+mod mujoco;
+mod outputs;
+mod paper_scenarios;
+mod precheck;
+mod scenario_input;
+mod solver_faults;
+mod steering;
+mod throwing;
