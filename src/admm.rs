@@ -16,10 +16,11 @@ use crate::formulation::StepModes;
 use crate::model::{World, BOX_FACES, FRAMES, LINKS};
 use crate::progress::{Progress, Stage};
 use crate::scenario::Scenario;
-use crate::solve::relax_fix::relax_and_fix;
+use crate::solve::relax_fix::{fix_and_optimize, relax_and_fix};
 use crate::solve::MipStatus;
 use crate::solve::{
-    CompiledNlp, Expr, MipBackend, MipSettings, NlpBackend, NlpSettings, NlpStatus, Var,
+    CompiledNlp, Expr, MipBackend, MipSettings, MipSolution, NlpBackend, NlpSettings, NlpStatus,
+    Var,
 };
 use crate::{Error, Result};
 
@@ -48,7 +49,9 @@ pub struct AdmmSettings {
     pub grow_team: bool,
     /// Find the first MIP solution of a large model by relax-and-fix
     /// (default: windows of 2 knots, for models with at least 2 000
-    /// binaries), after the smaller-team seed and before the direct search.
+    /// binaries), after the smaller-team seed and before the direct search;
+    /// the mode searches of such a model then improve the point by
+    /// fix-and-optimize over the same windows, one small MIP per window.
     /// `None` searches the whole MIP directly, as the paper did.
     pub relax_and_fix: Option<RelaxAndFix>,
     /// Start every MIP solve after the first from the previous iterate
@@ -747,7 +750,29 @@ pub fn run(
             settings
                 .mode_search
                 .solves_mip(it, last_two(&position_residuals), infeasible_knot);
-        let mut sol = if search {
+        let large = settings
+            .relax_and_fix
+            .filter(|rf| mip.model.integer_count() >= rf.min_binaries);
+        let mut sol = if let (true, Some(rf), Some(x0)) = (search, large, start.as_deref()) {
+            // A large model: improve window by window, so that each solve
+            // ends on its work limit, not on the clock.
+            let out = fix_and_optimize(
+                &mip.model,
+                &mip.binaries_by_knot(),
+                rf.window,
+                mip_backend,
+                &settings.mip,
+                x0,
+                stop,
+            );
+            let values = out.values.expect("fix-and-optimize keeps its start");
+            MipSolution {
+                status: out.status,
+                objective: mip.model.objective_value(&values),
+                values: Some(values),
+                seconds: out.seconds,
+            }
+        } else if search {
             mip_backend.solve(&mip.model, start.as_deref(), &settings.mip)
         } else {
             let held = start

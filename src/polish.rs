@@ -43,6 +43,10 @@ pub struct PolishOutcome {
 /// Largest violation a polished knot may keep (well inside the checker's 1e-6).
 const TOLERANCE: f64 = 1e-8;
 
+/// A knot attempt that ends this close to feasible is restarted once from
+/// its own result before the next kind of attempt.
+const REFINE_BELOW: f64 = 1e-4;
+
 /// Default polish settings: tight tolerances, a per-knot time limit.
 pub fn default_settings() -> NlpSettings {
     NlpSettings {
@@ -148,7 +152,9 @@ pub fn polish(
         from_lp.planes = g.planes.clone();
         attempts.push((from_lp.clone(), from_lp));
         let mut best: Option<(f64, KnotState, NlpStatus)> = None;
-        for (start, target) in attempts {
+        let mut attempts = std::collections::VecDeque::from(attempts);
+        let mut refined = false;
+        while let Some((start, target)) = attempts.pop_front() {
             let mut nb = NlpBuilder::new(s, world);
             let k = nb.add_knot(t, modes, &start);
             nb.hold_box_and_forces(k, &g);
@@ -173,23 +179,34 @@ pub fn polish(
             let compiled = CompiledNlp::new(&nb.model);
             let sol = backend.solve(&compiled, settings);
             iterations += sol.iterations;
-            let worst = violations(&nb.model, &sol.x)
-                .into_iter()
-                .fold(0.0, f64::max);
+            let per_family = violations(&nb.model, &sol.x);
+            let (worst_family, worst) = per_family
+                .iter()
+                .enumerate()
+                .fold((0, 0.0), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
             if std::env::var("LIMMS_DEBUG").is_ok() {
                 eprintln!(
-                    "polish knot {t}: {:?} it {} {:.2}s worst {worst:.2e}",
-                    sol.status, sol.iterations, sol.seconds
+                    "polish knot {t}: {:?} it {} {:.2}s worst {worst:.2e} ({:?})",
+                    sol.status,
+                    sol.iterations,
+                    sol.seconds,
+                    Family::ALL[worst_family]
                 );
             }
             let mut st = kv.read(&sol.x);
             st.box_velocity = g.box_velocity.clone();
-            let better = best.as_ref().is_none_or(|b| worst < b.0);
-            if better {
-                best = Some((worst, st, sol.status.clone()));
-            }
             if worst <= TOLERANCE {
+                best = Some((worst, st, sol.status.clone()));
                 break;
+            }
+            // A near miss (an `Acceptable` stop, or a time limit close to
+            // the end) usually finishes when restarted from where it stopped.
+            if worst <= REFINE_BELOW && !refined {
+                refined = true;
+                attempts.push_front((st.clone(), target));
+            }
+            if best.as_ref().is_none_or(|b| worst < b.0) {
+                best = Some((worst, st, sol.status.clone()));
             }
         }
         let (worst, st, st_status) = best.expect("at least one attempt");

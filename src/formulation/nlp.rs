@@ -787,18 +787,33 @@ impl<'a> NlpBuilder<'a> {
         }
     }
 
-    /// Holds knot `k`'s box positions, contact forces and latch moments at
-    /// the values of `st` (the fixed-mode LP's exact dynamics).
+    /// Holds knot `k`'s box positions and each box's total contact force
+    /// Σ f at the values of `st` (the fixed-mode LP's exact dynamics, which
+    /// see only the sum). How the total splits over the contacts, and the
+    /// latch moments τ, stay free: the moment balance, friction cones and
+    /// norm limits choose them, started from `st`'s split.
     pub fn hold_box_and_forces(&mut self, k: usize, st: &KnotState) {
         let kv = self.knots[k].clone();
         for (b, v) in kv.box_position.iter().enumerate() {
             self.fix3(*v, st.box_position[b]);
         }
-        for (key, v) in &kv.forces {
-            self.fix3(*v, st.forces.get(key).copied().unwrap_or([0.0; 3]));
-        }
-        for (key, v) in &kv.latch_moments {
-            self.fix3(*v, st.latch_moments.get(key).copied().unwrap_or([0.0; 3]));
+        for b in 0..kv.box_position.len() {
+            let mut total: Vec3 = [Expr::zero(), Expr::zero(), Expr::zero()];
+            let mut value = [0.0; 3];
+            let mut any = false;
+            for (key, v) in kv.forces.range((b, 0, 0)..(b + 1, 0, 0)) {
+                let f = st.forces.get(key).copied().unwrap_or([0.0; 3]);
+                for c in 0..3 {
+                    total[c] += Expr::from(v[c]);
+                    value[c] += f[c];
+                }
+                any = true;
+            }
+            if any {
+                for (c, e) in total.into_iter().enumerate() {
+                    self.model.eq(e - value[c], fam(Family::Dynamics));
+                }
+            }
         }
     }
 

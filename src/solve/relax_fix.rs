@@ -1,5 +1,5 @@
 //! Relax-and-fix: a first feasible point of a time-indexed MIP, window by
-//! window.
+//! window; and fix-and-optimize, which improves such a point the same way.
 //!
 //! The integer columns are split into stages (here: knots). Window `w` keeps
 //! the integers of its stages integral, fixes those of earlier windows to the
@@ -24,6 +24,28 @@ pub struct RelaxFixOutcome {
     pub solves: usize,
     /// Wall-clock seconds over all solves.
     pub seconds: f64,
+}
+
+impl RelaxFixOutcome {
+    /// Solves one window in what is left of the shared time limit and
+    /// records the solve.
+    fn solve_window(
+        &mut self,
+        backend: &dyn MipBackend,
+        m: &MipModel,
+        start: Option<&[f64]>,
+        settings: &MipSettings,
+    ) -> super::mip::MipSolution {
+        let settings = MipSettings {
+            time_limit: settings.time_limit - self.seconds,
+            ..settings.clone()
+        };
+        let sol = backend.solve(m, start, &settings);
+        self.solves += 1;
+        self.seconds += sol.seconds;
+        self.status = sol.status.clone();
+        sol
+    }
 }
 
 /// Runs relax-and-fix over `stages` (integer columns per stage, in order),
@@ -57,8 +79,7 @@ pub fn relax_and_fix(
             out.status = MipStatus::Interrupted;
             return out;
         }
-        let remaining = settings.time_limit - out.seconds;
-        if remaining <= 0.0 {
+        if settings.time_limit <= out.seconds {
             out.status = MipStatus::TimeLimitNoSolution;
             return out;
         }
@@ -76,17 +97,7 @@ pub fn relax_and_fix(
                 }
             }
         }
-        let sol = backend.solve(
-            &m,
-            None,
-            &MipSettings {
-                time_limit: remaining,
-                ..settings.clone()
-            },
-        );
-        out.solves += 1;
-        out.seconds += sol.seconds;
-        out.status = sol.status.clone();
+        let sol = out.solve_window(backend, &m, None, settings);
         match sol.values {
             Some(x) => {
                 fixed.push(x);
@@ -106,6 +117,64 @@ pub fn relax_and_fix(
         }
     }
     out.values = fixed.pop();
+    out
+}
+
+/// Fix-and-optimize: improves the feasible point `start` window by window.
+/// Window `w` frees the integers of its `window` stages, fixes every other
+/// staged integer at its value in the current point, and solves from that
+/// point; an improved solution becomes the current point. Each window is a
+/// small MIP that ends on its node limit or gap rather than on the clock, so
+/// the result does not depend on the machine's speed (unlike a node-limited
+/// search of the whole model, whose root alone can outlast the time limit).
+/// `settings` apply to each window solve; the time limit is shared.
+pub fn fix_and_optimize(
+    model: &MipModel,
+    stages: &[Vec<Var>],
+    window: usize,
+    backend: &dyn MipBackend,
+    settings: &MipSettings,
+    start: &[f64],
+    stop: &std::sync::atomic::AtomicBool,
+) -> RelaxFixOutcome {
+    let window = window.max(1);
+    let mut current = start.to_vec();
+    let mut objective = model.objective_value(&current);
+    let mut out = RelaxFixOutcome {
+        values: None,
+        status: MipStatus::Other("no window solved".into()),
+        solves: 0,
+        seconds: 0.0,
+    };
+    for first in (0..stages.len()).step_by(window) {
+        if stop.load(std::sync::atomic::Ordering::Relaxed) {
+            out.status = MipStatus::Interrupted;
+            break;
+        }
+        if settings.time_limit <= out.seconds {
+            break;
+        }
+        let mut m = model.clone();
+        for (s, vars) in stages.iter().enumerate() {
+            if (first..first + window).contains(&s) {
+                continue;
+            }
+            for &v in vars {
+                let x = current[v.index()].round();
+                let c = &mut m.columns[v.index()];
+                c.lower = x;
+                c.upper = x;
+            }
+        }
+        let sol = out.solve_window(backend, &m, Some(&current), settings);
+        if let Some(x) = sol.values {
+            if sol.objective < objective {
+                objective = sol.objective;
+                current = x;
+            }
+        }
+    }
+    out.values = Some(current);
     out
 }
 
@@ -162,6 +231,39 @@ mod tests {
         let x = out.values.expect("a point");
         assert_eq!((x[a.index()].round(), x[b.index()].round()), (0.0, 1.0));
         assert_eq!(out.solves, 3, "window 0, window 1 (infeasible), merged");
+    }
+
+    /// Fix-and-optimize improves a feasible start window by window to the
+    /// optimum of a separable model (each stage's best value independent).
+    #[test]
+    fn fix_and_optimize_improves_each_window() {
+        let mut m = MipModel::default();
+        let xs: Vec<Var> = (0..6).map(|_| m.binary()).collect();
+        // At most one of each pair x_{2k}, x_{2k+1}; the odd ones pay more.
+        for k in 0..3 {
+            m.le(Expr::from(xs[2 * k]) + xs[2 * k + 1] - 1.0);
+            m.columns[xs[2 * k].index()].objective = -1.0;
+            m.columns[xs[2 * k + 1].index()].objective = -2.0;
+        }
+        let start = vec![1.0, 0.0, 1.0, 0.0, 1.0, 0.0];
+        let stages: Vec<Vec<Var>> = xs.iter().map(|&v| vec![v]).collect();
+        let stop = std::sync::atomic::AtomicBool::new(false);
+        let out = fix_and_optimize(
+            &m,
+            &stages,
+            2,
+            &Highs,
+            &MipSettings::default(),
+            &start,
+            &stop,
+        );
+        let x = out.values.expect("the start at least");
+        assert!(m.max_violation(&x) < 1e-9);
+        assert_eq!(
+            x.iter().map(|v| v.round()).collect::<Vec<_>>(),
+            [0.0, 1.0, 0.0, 1.0, 0.0, 1.0]
+        );
+        assert_eq!(out.solves, 3);
     }
 
     /// An infeasible model is reported infeasible, not as a point.
