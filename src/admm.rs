@@ -79,6 +79,14 @@ pub struct RelaxAndFix {
     pub min_binaries: usize,
 }
 
+impl RelaxAndFix {
+    /// The windows to use on `model`: `settings` when the model is large
+    /// enough for them, else `None`.
+    fn for_model(settings: Option<RelaxAndFix>, model: &crate::solve::MipModel) -> Option<Self> {
+        settings.filter(|rf| model.integer_count() >= rf.min_binaries)
+    }
+}
+
 impl Default for RelaxAndFix {
     fn default() -> Self {
         RelaxAndFix {
@@ -681,10 +689,7 @@ pub fn run(
         first_seconds = seconds;
     }
     if start.is_none() {
-        if let Some(rf) = settings
-            .relax_and_fix
-            .filter(|rf| mip.model.integer_count() >= rf.min_binaries)
-        {
+        if let Some(rf) = RelaxAndFix::for_model(settings.relax_and_fix, &mip.model) {
             let out = relax_and_fix(
                 &mip.model,
                 &mip.binaries_by_knot(),
@@ -750,9 +755,7 @@ pub fn run(
             settings
                 .mode_search
                 .solves_mip(it, last_two(&position_residuals), infeasible_knot);
-        let large = settings
-            .relax_and_fix
-            .filter(|rf| mip.model.integer_count() >= rf.min_binaries);
+        let large = RelaxAndFix::for_model(settings.relax_and_fix, &mip.model);
         let mut sol = if let (true, Some(rf), Some(x0)) = (search, large, start.as_deref()) {
             // A large model: improve window by window, so that each solve
             // ends on its work limit, not on the clock.

@@ -195,18 +195,17 @@ pub fn polish(
             }
             let mut st = kv.read(&sol.x);
             st.box_velocity = g.box_velocity.clone();
-            if worst <= TOLERANCE {
-                best = Some((worst, st, sol.status.clone()));
-                break;
-            }
             // A near miss (an `Acceptable` stop, or a time limit close to
             // the end) usually finishes when restarted from where it stopped.
-            if worst <= REFINE_BELOW && !refined {
+            if worst > TOLERANCE && worst <= REFINE_BELOW && !refined {
                 refined = true;
                 attempts.push_front((st.clone(), target));
             }
             if best.as_ref().is_none_or(|b| worst < b.0) {
                 best = Some((worst, st, sol.status.clone()));
+            }
+            if worst <= TOLERANCE {
+                break;
             }
         }
         let (worst, st, st_status) = best.expect("at least one attempt");

@@ -87,13 +87,11 @@ pub fn relax_and_fix(
         let previous = fixed.last();
         for (s, vars) in stages.iter().enumerate() {
             for &v in vars {
-                let c = &mut m.columns[v.index()];
                 if s < bounds[i] {
                     let x = previous.expect("earlier windows were solved")[v.index()].round();
-                    c.lower = x;
-                    c.upper = x;
+                    m.fix(v, x);
                 } else if s >= bounds[i + 1] {
-                    c.integer = false;
+                    m.columns[v.index()].integer = false;
                 }
             }
         }
@@ -160,10 +158,7 @@ pub fn fix_and_optimize(
                 continue;
             }
             for &v in vars {
-                let x = current[v.index()].round();
-                let c = &mut m.columns[v.index()];
-                c.lower = x;
-                c.upper = x;
+                m.fix(v, current[v.index()].round());
             }
         }
         let sol = out.solve_window(backend, &m, Some(&current), settings);
