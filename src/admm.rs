@@ -152,6 +152,7 @@ impl Default for AdmmSettings {
                 max_iterations: 200,
                 tolerance: 1e-6,
                 constraint_tolerance: 1e-8,
+                restoration: true,
                 log: false,
             },
         }

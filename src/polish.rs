@@ -47,13 +47,19 @@ const TOLERANCE: f64 = 1e-8;
 /// its own result before the next kind of attempt.
 const REFINE_BELOW: f64 = 1e-4;
 
-/// Default polish settings: tight tolerances, a per-knot time limit.
+/// Default polish settings: tight tolerances; the iteration limit, not the
+/// (generous, safety-only) time limit, ends an attempt, so the same iterate
+/// polishes the same way on a busy machine. No restoration phase: a failed
+/// line search ends the attempt, and a near miss is restarted from where it
+/// stopped (cheaper than ripopt's restoration, which ran hundreds of
+/// iterations without progress on these knots).
 pub fn default_settings() -> NlpSettings {
     NlpSettings {
-        time_limit: 60.0,
+        time_limit: 300.0,
         max_iterations: 300,
         tolerance: 1e-9,
-        constraint_tolerance: 1e-10,
+        constraint_tolerance: 1e-9,
+        restoration: false,
         log: false,
     }
 }
@@ -195,8 +201,8 @@ pub fn polish(
             }
             let mut st = kv.read(&sol.x);
             st.box_velocity = g.box_velocity.clone();
-            // A near miss (an `Acceptable` stop, or a time limit close to
-            // the end) usually finishes when restarted from where it stopped.
+            // A near miss (an `Acceptable` stop, a failed line search close
+            // to the end) usually finishes when restarted from where it stopped.
             if worst > TOLERANCE && worst <= REFINE_BELOW && !refined {
                 refined = true;
                 attempts.push_front((st.clone(), target));

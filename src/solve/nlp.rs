@@ -148,6 +148,10 @@ pub struct NlpSettings {
     pub tolerance: f64,
     /// Constraint violation tolerance (default 1e-9).
     pub constraint_tolerance: f64,
+    /// Run the solver's feasibility-restoration phase when the line search
+    /// fails (default true). Off, a failed line search ends the solve, so
+    /// the caller can restart from the point reached instead.
+    pub restoration: bool,
     /// Print the solver log.
     pub log: bool,
 }
@@ -159,6 +163,7 @@ impl Default for NlpSettings {
             max_iterations: 500,
             tolerance: 1e-8,
             constraint_tolerance: 1e-9,
+            restoration: true,
             log: false,
         }
     }

@@ -84,6 +84,7 @@ impl NlpBackend for Ripopt {
             constr_viol_tol: s.constraint_tolerance,
             max_iter: s.max_iterations,
             max_wall_time: s.time_limit,
+            disable_nlp_restoration: !s.restoration,
             print_level: if s.log || std::env::var("LIMMS_NLP_LOG").is_ok() {
                 5
             } else {
