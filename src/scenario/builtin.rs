@@ -25,6 +25,8 @@ const BUILTINS: &[BuiltinScenario] = builtins!(
     "heavy-box-forced-arms",
     "quadruped-walk",
     "hardware-lift",
+    "truck-jump",
+    "wide-truck",
 );
 
 /// Looks up a built-in scenario by name.

@@ -5,7 +5,7 @@
 //! scenarios").
 
 use limms::formulation::mip::MipFormulation;
-use limms::formulation::{BoxMode, ContactKind, UnitMode};
+use limms::formulation::{BoxMode, ContactKind, StepModes, UnitMode};
 use limms::model::World;
 use limms::scenario::{builtin, Scenario};
 use limms::solve::highs::Highs;
@@ -54,19 +54,35 @@ fn first_solution(name: &str) -> (Scenario, MipFormulation, Vec<f64>) {
     (s, mip, x)
 }
 
-/// Asserts that the first solution of `name` carries the box as a
-/// quadruped body (four units in leg mode, four leg latches) at some knot
-/// and puts it down, stable, inside its goal at the last knot.
-fn assert_carried_on_four_legs_to_the_goal(name: &str) {
+/// The first solution of `name` and its discrete decisions per knot. With
+/// `--nocapture` it prints one line per knot (box mode, unit modes,
+/// connections).
+fn first_solution_modes(name: &str) -> (Scenario, MipFormulation, Vec<f64>, Vec<StepModes>) {
     let (s, mip, x) = first_solution(name);
-    let modes: Vec<_> = (0..s.horizon).map(|t| mip.step_modes(&x, t)).collect();
-    let quadruped: Vec<usize> = (0..s.horizon)
+    let modes: Vec<StepModes> = (0..s.horizon).map(|t| mip.step_modes(&x, t)).collect();
+    for (t, m) in modes.iter().enumerate() {
+        let p = &mip.vars.box_position[0][t];
+        eprintln!(
+            "{name} knot {t:2}: box {:?} at ({:.2}, {:.2}, {:.2}); units {:?}; wall {:?}; box {:?}; chains {:?}",
+            m.box_modes[0],
+            x[p[0].index()],
+            x[p[1].index()],
+            x[p[2].index()],
+            m.unit_modes,
+            m.wall,
+            m.box_anchor,
+            m.chains
+        );
+    }
+    (s, mip, x, modes)
+}
+
+/// The knots at which the box is a quadruped body, after asserting that at
+/// each of them four units are in leg mode with four leg latches on it.
+fn four_legged_knots(name: &str, modes: &[StepModes]) -> Vec<usize> {
+    let quadruped: Vec<usize> = (0..modes.len())
         .filter(|&t| modes[t].box_modes[0] == BoxMode::QuadrupedBody)
         .collect();
-    assert!(
-        !quadruped.is_empty(),
-        "{name}: no quadruped knot: {modes:?}"
-    );
     for &t in &quadruped {
         let legs = modes[t]
             .box_anchor
@@ -80,6 +96,17 @@ fn assert_carried_on_four_legs_to_the_goal(name: &str) {
             modes[t].unit_modes
         );
     }
+    quadruped
+}
+
+/// Asserts that the box is stable, whole inside its goal, at the last knot.
+fn assert_put_down_in_the_goal(
+    name: &str,
+    s: &Scenario,
+    mip: &MipFormulation,
+    x: &[f64],
+    modes: &[StepModes],
+) {
     let last = s.horizon - 1;
     assert_eq!(modes[last].box_modes[0], BoxMode::Stable, "{name}");
     let goal = &s.boxes[0].goal.shape;
@@ -92,6 +119,19 @@ fn assert_carried_on_four_legs_to_the_goal(name: &str) {
             "{name} axis {k}: box centre {p} not inside the goal {lo:?}..{hi:?}"
         );
     }
+}
+
+/// Asserts that the first solution of `name` carries the box as a
+/// quadruped body (four units in leg mode, four leg latches) at some knot
+/// and puts it down, stable, inside its goal at the last knot.
+fn assert_carried_on_four_legs_to_the_goal(name: &str) {
+    let (s, mip, x, modes) = first_solution_modes(name);
+    let quadruped = four_legged_knots(name, &modes);
+    assert!(
+        !quadruped.is_empty(),
+        "{name}: no quadruped knot: {modes:?}"
+    );
+    assert_put_down_in_the_goal(name, &s, &mip, &x, &modes);
 }
 
 /// Exp. 3b: 68.7 N is more than two anchored arms can give (40 N), so the
@@ -107,4 +147,51 @@ fn heavy_box_first_solution_carries_the_box_on_four_legs_to_the_goal() {
 #[test]
 fn quadruped_walk_first_solution_walks_the_box_on_four_legs_to_the_goal() {
     assert_carried_on_four_legs_to_the_goal("quadruped-walk");
+}
+
+/// Exp. 2: the box stands against the truck's front wall, so no quadruped
+/// can form there; a unit on a wall anchor holds it first (arm mode, an arm
+/// latch on the box). One-unit arms cannot take it out of the truck (the
+/// scene forbids add-arms and requires legs at knot 13 against a toss, see
+/// its TOML), so four legs carry it down to the goal on the ground outside.
+#[test]
+fn truck_jump_first_solution_lifts_with_an_arm_then_carries_on_four_legs() {
+    let name = "truck-jump";
+    let (s, mip, x, modes) = first_solution_modes(name);
+    let arm_knot = (0..s.horizon).find(|&t| {
+        modes[t].box_modes[0] == BoxMode::Manipulated
+            && modes[t]
+                .box_anchor
+                .iter()
+                .any(|c| c.4 == ContactKind::Arm && modes[t].unit_modes[c.0] == UnitMode::Arm)
+    });
+    let arm_knot =
+        arm_knot.unwrap_or_else(|| panic!("{name}: no knot with an arm on the box: {modes:?}"));
+    let quadruped = four_legged_knots(name, &modes);
+    assert!(
+        quadruped.iter().any(|&t| t > arm_knot),
+        "{name}: no quadruped knot after the arm knot {arm_knot}: {quadruped:?}"
+    );
+    assert_put_down_in_the_goal(name, &s, &mip, &x, &modes);
+}
+
+/// Exp. 4: no wall anchor is within one unit's length of a box face, so
+/// the box is held through a unit-unit chain: an add-arm latched to the
+/// free end of a wall-anchored arm, while the box is manipulated (the
+/// scene forbids quadruped mode, see its TOML).
+#[test]
+fn wide_truck_first_solution_chains_an_add_arm_to_reach_the_box() {
+    let name = "wide-truck";
+    let (s, mip, x, modes) = first_solution_modes(name);
+    let chained = (0..s.horizon).any(|t| {
+        modes[t].box_modes[0] == BoxMode::Manipulated
+            && modes[t].chains.iter().any(|c| {
+                c.kind == ContactKind::Arm && modes[t].unit_modes[c.follower] == UnitMode::AddArm
+            })
+    });
+    assert!(
+        chained,
+        "{name}: no add-arm chain while the box is held: {modes:?}"
+    );
+    assert_put_down_in_the_goal(name, &s, &mip, &x, &modes);
 }
