@@ -22,7 +22,10 @@ fn first_solution(name: &str) -> (Scenario, MipFormulation, Vec<f64>) {
     let settings = MipSettings {
         node_limit: None,
         solution_limit: Some(1),
-        time_limit: 300.0,
+        // A safety net only: every window stops at its first solution, so
+        // the point found does not depend on the clock. wide-truck takes
+        // about 210 s with a second job on this 2-core machine.
+        time_limit: 900.0,
         ..MipSettings::default()
     };
     let stop = std::sync::atomic::AtomicBool::new(false);
