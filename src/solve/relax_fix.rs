@@ -27,8 +27,9 @@ pub struct RelaxFixOutcome {
 }
 
 impl RelaxFixOutcome {
-    /// Solves one window in what is left of the shared time limit and
-    /// records the solve.
+    /// Solves one window (the time limit applies to each window: a safety
+    /// net, since each window ends on its own work limits) and records the
+    /// solve.
     fn solve_window(
         &mut self,
         backend: &dyn MipBackend,
@@ -36,11 +37,7 @@ impl RelaxFixOutcome {
         start: Option<&[f64]>,
         settings: &MipSettings,
     ) -> super::mip::MipSolution {
-        let settings = MipSettings {
-            time_limit: settings.time_limit - self.seconds,
-            ..settings.clone()
-        };
-        let sol = backend.solve(m, start, &settings);
+        let sol = backend.solve(m, start, settings);
         self.solves += 1;
         self.seconds += sol.seconds;
         self.status = sol.status.clone();
@@ -51,7 +48,8 @@ impl RelaxFixOutcome {
 /// Runs relax-and-fix over `stages` (integer columns per stage, in order),
 /// `window` stages at a time. Columns of `model` that are integer but in no
 /// stage stay integer in every window. `settings` apply to each window solve
-/// (the time limit is shared: the run stops when the whole budget is spent).
+/// (the time limit too: a run ends on work, not on a shared clock, so a busy
+/// machine does not change its outcome).
 pub fn relax_and_fix(
     model: &MipModel,
     stages: &[Vec<Var>],
@@ -77,10 +75,6 @@ pub fn relax_and_fix(
     while i + 1 < bounds.len() {
         if stop.load(std::sync::atomic::Ordering::Relaxed) {
             out.status = MipStatus::Interrupted;
-            return out;
-        }
-        if settings.time_limit <= out.seconds {
-            out.status = MipStatus::TimeLimitNoSolution;
             return out;
         }
         let mut m = model.clone();
@@ -125,7 +119,7 @@ pub fn relax_and_fix(
 /// small MIP that ends on its node limit or gap rather than on the clock, so
 /// the result does not depend on the machine's speed (unlike a node-limited
 /// search of the whole model, whose root alone can outlast the time limit).
-/// `settings` apply to each window solve; the time limit is shared.
+/// `settings` apply to each window solve, the time limit too.
 pub fn fix_and_optimize(
     model: &MipModel,
     stages: &[Vec<Var>],
@@ -147,9 +141,6 @@ pub fn fix_and_optimize(
     for first in (0..stages.len()).step_by(window) {
         if stop.load(std::sync::atomic::Ordering::Relaxed) {
             out.status = MipStatus::Interrupted;
-            break;
-        }
-        if settings.time_limit <= out.seconds {
             break;
         }
         let mut m = model.clone();
