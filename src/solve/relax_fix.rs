@@ -252,6 +252,61 @@ mod tests {
         assert_eq!(out.solves, 3);
     }
 
+    /// HiGHS on a machine so busy that every solve takes 90 % of its time
+    /// limit; records the limit each solve was given.
+    struct BusyMachine(std::sync::Mutex<Vec<f64>>);
+
+    impl MipBackend for BusyMachine {
+        fn name(&self) -> &'static str {
+            "busy"
+        }
+        fn solve(
+            &self,
+            model: &MipModel,
+            start: Option<&[f64]>,
+            settings: &MipSettings,
+        ) -> super::super::mip::MipSolution {
+            self.0.lock().unwrap().push(settings.time_limit);
+            let mut sol = Highs.solve(model, start, settings);
+            sol.seconds = 0.9 * settings.time_limit;
+            sol
+        }
+    }
+
+    /// The time limit applies to each window: a slow machine does not cut
+    /// later windows short (a shared budget would give the second window
+    /// 10 % of it and stop before the third), so the outcome is the same.
+    #[test]
+    fn every_window_gets_the_whole_time_limit() {
+        let mut m = MipModel::default();
+        let xs: Vec<Var> = (0..6).map(|_| m.binary()).collect();
+        for k in 0..3 {
+            m.le(Expr::from(xs[2 * k]) + xs[2 * k + 1] - 1.0);
+            m.columns[xs[2 * k].index()].objective = -1.0;
+            m.columns[xs[2 * k + 1].index()].objective = -2.0;
+        }
+        let stages: Vec<Vec<Var>> = xs.iter().map(|&v| vec![v]).collect();
+        let stop = std::sync::atomic::AtomicBool::new(false);
+        let settings = MipSettings::default();
+        let busy = BusyMachine(std::sync::Mutex::new(Vec::new()));
+        let first = relax_and_fix(&m, &stages, 2, &busy, &settings, &stop);
+        let x = first.values.expect("a point");
+        assert_eq!(first.solves, 3);
+        let start = vec![1.0, 0.0, 1.0, 0.0, 1.0, 0.0];
+        let improved = fix_and_optimize(&m, &stages, 2, &busy, &settings, &start, &stop);
+        assert_eq!(improved.solves, 3);
+        assert_eq!(
+            improved.values.expect("the start at least"),
+            x.iter().map(|v| v.round()).collect::<Vec<_>>()
+        );
+        let limits = busy.0.lock().unwrap();
+        assert_eq!(limits.len(), 6);
+        assert!(
+            limits.iter().all(|&l| l == settings.time_limit),
+            "time limits given: {limits:?}"
+        );
+    }
+
     /// An infeasible model is reported infeasible, not as a point.
     #[test]
     fn reports_an_infeasible_model() {
