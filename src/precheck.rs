@@ -14,6 +14,7 @@ pub fn precheck(s: &Scenario) -> Result<()> {
     rise(s, &world)?;
     goal_fit(s, &world)?;
     goal_reach(s, &world)?;
+    box_travel(s, &world)?;
     Ok(())
 }
 
@@ -219,6 +220,43 @@ pub fn goal_reach(s: &Scenario, world: &World) -> Result<()> {
                     ),
                 }));
             }
+        }
+    }
+    Ok(())
+}
+
+/// With `limits.box_speed` set, a box moves at most v_box·Δt per step
+/// (p[t+1] − p[t] = ½(v + v⁻)Δt and both speeds are bounded), so a required
+/// goal must lie within v_box·(total time) of the box's start.
+fn box_travel(s: &Scenario, world: &World) -> Result<()> {
+    let Some(vb) = s.limits.box_speed else {
+        return Ok(());
+    };
+    let total: f64 = s.step_durations().iter().sum();
+    for (i, b) in s.boxes.iter().enumerate() {
+        if !b.goal.required {
+            continue;
+        }
+        let (lo, hi) = world.goals[i].bounds();
+        let gap: f64 = (0..3)
+            .map(|k| {
+                (lo[k] - b.start[k])
+                    .max(b.start[k] - hi[k])
+                    .max(0.0)
+                    .powi(2)
+            })
+            .sum::<f64>()
+            .sqrt();
+        if gap > vb * total + 1e-9 {
+            return Err(Error::Infeasible(Infeasibility {
+                family: "box speed".into(),
+                detail: format!(
+                    "box `{}` starts {gap:.3} m from its goal, but at limits.box_speed = {vb} m/s it moves at most {:.3} m in the {total:.3} s of the horizon; raise limits.box_speed above {:.3} m/s or lengthen the horizon",
+                    b.name,
+                    vb * total,
+                    gap / total
+                ),
+            }));
         }
     }
     Ok(())

@@ -76,7 +76,10 @@ pub fn check_plan(plan: &Plan, tolerance: f64) -> CheckReport {
     families.push(run("forces", false, &physics::forces));
     families.push(run("moments", false, &physics::moments));
     families.push(run("dynamics", false, &physics::dynamics));
-    families.push(run("speed", false, &geometry::speed));
+    families.push(run("speed", false, &|c: &Ctx, a: &mut Acc| {
+        geometry::speed(c, a);
+        physics::box_speed(c, a);
+    }));
     families.push(run("goal", false, &geometry::goal));
     let max_violation = families.iter().map(|f| f.max_violation).fold(0.0, f64::max);
     // A bug in the executability report must not take the caller down either.

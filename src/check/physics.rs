@@ -8,7 +8,7 @@ use super::v3::{add, cross, dist, g, gv, norm, scale, sub, V3};
 use super::{Acc, Ctx};
 use crate::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
 use crate::model::{face_offset, End, FACE_NAMES};
-use crate::output::plan::{ContactForce, UnitState};
+use crate::output::plan::{BoxState, ContactForce, UnitState};
 
 /// The end of `units[l]` latched to the anchor a force entry names.
 fn box_end(units: &[UnitState], f: &ContactForce) -> Option<End> {
@@ -183,9 +183,60 @@ pub(crate) fn moments(ctx: &Ctx, acc: &mut Acc) {
     }
 }
 
+/// v⁻[t+1] = v[t] + a[t]·Δt: the velocity box `b` (state `now` at knot `t`)
+/// arrives with at knot t + 1, from its contact forces and, unless it rests,
+/// gravity.
+fn arrival_velocity(ctx: &Ctx, t: usize, b: usize, now: &BoxState) -> [f64; 3] {
+    let spec = &ctx.s.boxes[b];
+    let total = ctx.steps()[t]
+        .forces
+        .iter()
+        .filter(|f| f.box_index == b)
+        .fold([0.0; 3], |acc, f| add(acc, f.force));
+    let mut a = scale(total, 1.0 / spec.mass);
+    if now.mode != BoxMode::Stable {
+        a[2] -= ctx.s.limits.gravity;
+    }
+    add(now.velocity, scale(a, ctx.dt(t)))
+}
+
+/// The `limits.box_speed` bound (part of the `speed` family): ‖v[t]‖ and the
+/// arrival velocity ‖v⁻[t+1]‖ of every box stay within it.
+pub(crate) fn box_speed(ctx: &Ctx, acc: &mut Acc) {
+    let Some(limit) = ctx.s.limits.box_speed else {
+        return;
+    };
+    let steps = ctx.steps();
+    for b in 0..ctx.s.boxes.len() {
+        for t in 0..steps.len() {
+            let Some(now) = ctx.box_state(t, b) else {
+                continue;
+            };
+            let v = norm(now.velocity);
+            acc.add(v - limit, || {
+                format!(
+                    "knot {t}, box {b}: speed {} m/s (limits.box_speed {} m/s)",
+                    g(v),
+                    g(limit)
+                )
+            });
+            if t + 1 < steps.len() {
+                let v = norm(arrival_velocity(ctx, t, b, now));
+                acc.add(v - limit, || {
+                    format!(
+                        "knots {t}→{}, box {b}: arrives with speed {} m/s (limits.box_speed {} m/s)",
+                        t + 1,
+                        g(v),
+                        g(limit)
+                    )
+                });
+            }
+        }
+    }
+}
+
 pub(crate) fn dynamics(ctx: &Ctx, acc: &mut Acc) {
     let s = ctx.s;
-    let gz = s.limits.gravity;
     let steps = ctx.steps();
     for (b, spec) in s.boxes.iter().enumerate() {
         for t in 0..steps.len() {
@@ -205,16 +256,7 @@ pub(crate) fn dynamics(ctx: &Ctx, acc: &mut Acc) {
                 continue;
             };
             let dt = ctx.dt(t);
-            let total = steps[t]
-                .forces
-                .iter()
-                .filter(|f| f.box_index == b)
-                .fold([0.0; 3], |acc, f| add(acc, f.force));
-            let mut a = scale(total, 1.0 / spec.mass);
-            if now.mode != BoxMode::Stable {
-                a[2] -= gz;
-            }
-            let v_minus = add(now.velocity, scale(a, dt));
+            let v_minus = arrival_velocity(ctx, t, b, now);
             let p_expect = add(now.position, scale(add(now.velocity, v_minus), 0.5 * dt));
             // The path between the knots (constant acceleration) stays in free
             // space at mid-step: p + (3v + v⁻)Δt/8.

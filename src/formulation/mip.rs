@@ -1130,6 +1130,17 @@ impl Builder<'_> {
                 for k in 0..3 {
                     implies_zero(&mut self.m, vel[k].into(), mode[0].into(), vmax);
                 }
+                // ‖v[t]‖ ≤ v_box and ‖v⁻[t]‖ ≤ v_box (inner polytope, so the
+                // MIP's boxes also meet the exact limit the checker applies).
+                if let Some(vb) = self.s.limits.box_speed {
+                    let arr_now = self.v.box_arrival[b][t];
+                    for d in directions() {
+                        self.m.range(dot_var(*d, vel), -inner * vb, inner * vb);
+                        if t > 0 {
+                            self.m.range(dot_var(*d, arr_now), -inner * vb, inner * vb);
+                        }
+                    }
+                }
                 if t + 1 < t_n {
                     let dt = self.dt[t];
                     let arr = self.v.box_arrival[b][t + 1];

@@ -88,6 +88,11 @@ pub struct Limits {
     pub continuity: usize,
     /// g: gravitational acceleration, m/s² (default 9.81).
     pub gravity: f64,
+    /// Bound on the speed of every box, m/s: its velocity v at every knot and
+    /// the velocity v⁻ it arrives with at the next one (default: none, so a
+    /// box may be thrown). Set it for boxes that must be carried or placed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub box_speed: Option<f64>,
 }
 
 impl Default for Limits {
@@ -100,6 +105,7 @@ impl Default for Limits {
             latch_moment_max: 5.0,
             continuity: 3,
             gravity: 9.81,
+            box_speed: None,
         }
     }
 }

@@ -187,6 +187,9 @@ pub fn validate(s: &Scenario, origin: &str) -> Result<()> {
     positive(origin, "limits.ground_speed", l.ground_speed)?;
     positive(origin, "limits.point_speed", l.point_speed)?;
     positive(origin, "limits.gravity", l.gravity)?;
+    if let Some(v) = l.box_speed {
+        positive(origin, "limits.box_speed", v)?;
+    }
     non_negative(origin, "limits.latch_moment_max", l.latch_moment_max)?;
     if l.continuity == 0 {
         return Err(Error::invalid(

@@ -750,6 +750,31 @@ fn dynamics_accepts_the_exact_trapezoid() {
 }
 
 #[test]
+fn thrown_box_fails_the_box_speed_limit() {
+    // The exact trapezoid above: 6 N up accelerates the box to v⁻ = 2.19 m/s.
+    let thrown = |extra: &str| {
+        let mut p = plan_hold3(extra);
+        p.steps[1].forces[0] = arm_force([0.0, 0.0, 6.0]);
+        p.steps[2].boxes[0].position[2] = 0.15 + 0.5 * 2.19;
+        p.steps[2].boxes[0].velocity = [0.0, 0.0, 2.19];
+        check_plan(&p, TOL)
+    };
+    // Without a limit the throw is allowed (speed holds) ...
+    assert!(family(&thrown(""), "speed").passed);
+    // ... with box_speed = 1 m/s it is 1.19 m/s too fast ...
+    let r = thrown("[limits]\nbox_speed = 1.0");
+    let speed = family(&r, "speed");
+    assert!((speed.max_violation - 1.19).abs() < 1e-9, "{speed:?}");
+    assert!(
+        speed.worst.contains("limits.box_speed 1 m/s"),
+        "{}",
+        speed.worst
+    );
+    // ... and 2.5 m/s allows it.
+    assert!(family(&thrown("[limits]\nbox_speed = 2.5"), "speed").passed);
+}
+
+#[test]
 fn unit_not_in_start_region_fails_initial() {
     let mut p = plan_a();
     // y = −0.2 > −0.3: 0.1 m outside the start region, still clear of the box

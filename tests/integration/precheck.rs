@@ -191,3 +191,18 @@ fn smallest_team_counts_the_units_a_lift_needs() {
     assert_eq!(team("light-box"), 1);
     assert_eq!(team("heavy-box"), 4);
 }
+
+/// `limits.box_speed`: the box moves at most v_box·Δt per step, so a goal
+/// 1 m from the start needs v_box ≥ 1 m / 2 s = 0.5 m/s.
+#[test]
+fn goal_beyond_the_box_speed_is_infeasible() {
+    let goal = "min = [2.0, -0.3, 0.0]\nmax = [2.6, 0.3, 1.0]";
+    let slow = scenario(goal, "[limits]\nbox_speed = 0.4");
+    let (family, detail) = infeasible(&slow);
+    assert_eq!(family, "box speed");
+    assert!(detail.contains("starts 1.000 m from its goal"), "{detail}");
+    assert!(detail.contains("at most 0.800 m"), "{detail}");
+    assert!(detail.contains("above 0.500 m/s"), "{detail}");
+    // Twin: 0.6 m/s covers 1.2 m in the horizon.
+    assert!(precheck(&scenario(goal, "[limits]\nbox_speed = 0.6")).is_ok());
+}

@@ -124,6 +124,15 @@ fn nan_is_rejected() {
 }
 
 #[test]
+fn non_positive_box_speed_is_rejected() {
+    let text = throwing().replace("force_max = 20.0", "force_max = 20.0\nbox_speed = -0.5");
+    let msg = error_of(&text);
+    assert!(msg.contains("limits.box_speed"), "{msg}");
+    assert!(msg.contains("-0.5"), "{msg}");
+    assert!(msg.contains("a number > 0"), "{msg}");
+}
+
+#[test]
 fn unknown_scenario_name_lists_builtins() {
     let e = Scenario::load("no-such-scenario").unwrap_err();
     assert!(matches!(e, Error::Invalid { .. }));
