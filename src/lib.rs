@@ -16,6 +16,7 @@ pub mod compare;
 pub mod error;
 pub mod export;
 pub mod formulation;
+pub mod gait;
 pub mod model;
 pub mod motion;
 pub mod output;

@@ -55,6 +55,12 @@ enum Command {
         settings: SettingsArgs,
         #[command(flatten)]
         rules: RuleArgs,
+        /// After planning, refine the quadruped segments into a crawl gait
+        /// (DIR/gait.json; see `limms refine-gait`).
+        #[arg(long)]
+        refine_gait: bool,
+        #[command(flatten)]
+        gait: GaitArgs,
         /// Print nothing but errors.
         #[arg(long, conflicts_with = "json_log")]
         quiet: bool,
@@ -131,6 +137,18 @@ enum Command {
         /// Output file.
         file: PathBuf,
     },
+    /// Refine the quadruped segments of a plan into a crawl gait: write
+    /// DIR/gait.json (and viewer.html with the gait), check it, print the
+    /// figures.
+    RefineGait {
+        /// plan.json to refine.
+        plan: PathBuf,
+        /// Output directory (default: the plan's directory).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        #[command(flatten)]
+        gait: GaitArgs,
+    },
     /// Re-verify a plan; exits 0 only if every constraint family holds.
     Check {
         /// plan.json to verify.
@@ -166,6 +184,40 @@ struct SettingsArgs {
     /// or in every iteration as in the paper.
     #[arg(long, value_enum, default_value_t = ModesArg::WhenStalled)]
     modes: ModesArg,
+}
+
+/// Settings of the gait refinement (`limms refine-gait`, `limms plan --refine-gait`).
+#[derive(clap::Args)]
+struct GaitArgs {
+    /// Height of a swinging foot above the floor, m.
+    #[arg(long, default_value_t = 0.05)]
+    clearance: f64,
+    /// Largest foot travel of one swing, m (longer steps get more cycles).
+    #[arg(long, default_value_t = 0.25)]
+    stride: f64,
+    /// Horizontal distance of a neutral foothold from its box face, m.
+    #[arg(long, default_value_t = 0.4)]
+    spread: f64,
+    /// Stability margin the body aims for during a swing, m.
+    #[arg(long, default_value_t = 0.02)]
+    margin: f64,
+    /// Crawl order, unit indices (e.g. 2,0,1,3); default: the scenario's
+    /// gait rule, else the best of the six cyclic orders.
+    #[arg(long, value_delimiter = ',')]
+    order: Option<Vec<usize>>,
+}
+
+impl GaitArgs {
+    fn settings(&self) -> limms::gait::GaitSettings {
+        limms::gait::GaitSettings {
+            clearance: self.clearance,
+            stride: self.stride,
+            spread: self.spread,
+            margin: self.margin,
+            order: self.order.clone(),
+            ..Default::default()
+        }
+    }
 }
 
 /// User rules given on the command line (grammar in README.md).
@@ -273,6 +325,8 @@ fn main() -> ExitCode {
             out,
             settings,
             rules,
+            refine_gait,
+            gait,
             quiet,
             json_log,
         } => {
@@ -281,7 +335,8 @@ fn main() -> ExitCode {
                 (true, false) => Output::Quiet,
                 (false, false) => Output::Human,
             };
-            run_plan(&scenario, out, &settings, &rules, output)
+            let gait = refine_gait.then(|| gait.settings());
+            run_plan(&scenario, out, &settings, &rules, output, gait.as_ref())
         }
         Command::Compare {
             scenario,
@@ -325,6 +380,13 @@ fn main() -> ExitCode {
                 Err(e) => fail(e),
             }
         }
+        Command::RefineGait { plan, out, gait } => {
+            let dir = out.unwrap_or_else(|| plan_dir(&plan));
+            match read_well_formed(&plan) {
+                Ok(p) => run_refine(&p, &dir, &gait.settings()),
+                Err(e) => fail(e),
+            }
+        }
         Command::Check {
             plan,
             scenario,
@@ -339,6 +401,7 @@ fn run_plan(
     settings: &SettingsArgs,
     rules: &RuleArgs,
     output: Output,
+    gait: Option<&limms::gait::GaitSettings>,
 ) -> ExitCode {
     let mut scenario = match Scenario::load(name) {
         Ok(s) => s,
@@ -406,7 +469,10 @@ fn run_plan(
         );
         return ExitCode::from(exit::CHECK_FAILED);
     }
-    ExitCode::SUCCESS
+    match gait {
+        Some(settings) => run_refine(&p, &dir, settings),
+        None => ExitCode::SUCCESS,
+    }
 }
 
 fn run_compare(
@@ -610,7 +676,18 @@ fn run_check(path: &Path, scenario: Option<&str>, tolerance: f64) -> ExitCode {
     if let Some(e) = &report.executability {
         print_executability(e);
     }
-    if report.passed {
+    let mut passed = report.passed;
+    if let Some(gait_path) = limms::gait::gait_beside(path) {
+        let gait = match limms::gait::read_gait(&gait_path) {
+            Ok(g) => g,
+            Err(e) => return fail(e),
+        };
+        println!("{}:", gait_path.display());
+        let r = limms::check::gait::check_gait(&p, &gait, tolerance);
+        print_gait_check(&r);
+        passed &= r.passed;
+    }
+    if passed {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(exit::CHECK_FAILED)
@@ -672,6 +749,41 @@ fn print_executability(e: &limms::output::plan::ExecutabilityReport) {
     );
 }
 
+/// Refines the plan's gait into `dir`, prints the figures and the gait
+/// check; exit 1 when the check fails.
+fn run_refine(p: &Plan, dir: &Path, settings: &limms::gait::GaitSettings) -> ExitCode {
+    let refined = match limms::gait::refine_and_write(p, dir, settings) {
+        Ok(r) => r,
+        Err(e) => return fail(e),
+    };
+    for f in &refined.files {
+        println!("wrote {}", f.display());
+    }
+    println!("{}", limms::gait::describe(&refined.gait));
+    print_gait_check(&refined.check);
+    if refined.check.passed {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(exit::CHECK_FAILED)
+    }
+}
+
+fn print_gait_check(r: &limms::check::gait::GaitCheckReport) {
+    println!("gait check:");
+    for f in &r.families {
+        print_family(f, "FAIL", "worst");
+    }
+    println!(
+        "gait {} (max violation {:.3e}, tolerance {:.0e}); min stability margin {:.4} m; max joint speed {:.3} rad/s (limit {}, reported)",
+        if r.passed { "passes" } else { "FAILS" },
+        r.max_violation,
+        r.tolerance,
+        r.min_margin,
+        r.max_joint_speed,
+        r.joint_speed_limit
+    );
+}
+
 fn run_render(path: &Path, out: Option<PathBuf>) -> ExitCode {
     // The viewer needs a well-formed plan (counts, indices, finite numbers);
     // the other checker families may fail: the page shows the plan's verdict.
@@ -680,7 +792,14 @@ fn run_render(path: &Path, out: Option<PathBuf>) -> ExitCode {
         Err(e) => return fail(e),
     };
     let dir = out.unwrap_or_else(|| plan_dir(path));
-    match limms::output::write_renderings(&dir, &p) {
+    let gait = match limms::gait::gait_beside(path)
+        .map(|g| limms::gait::read_gait(&g))
+        .transpose()
+    {
+        Ok(g) => g,
+        Err(e) => return fail(e),
+    };
+    match limms::output::write_renderings_with_gait(&dir, &p, gait.as_ref()) {
         Ok(files) => {
             for f in files {
                 println!("wrote {}", f.display());
@@ -704,7 +823,20 @@ fn run_export(
         urdf,
         mjcf,
     };
-    let exported = read_well_formed(path).and_then(|p| limms::export::export(&p, &request));
+    let gait_path = limms::gait::gait_beside(path);
+    let exported = read_well_formed(path).and_then(|p| {
+        let gait = gait_path
+            .as_deref()
+            .map(limms::gait::read_gait)
+            .transpose()?;
+        limms::export::export_with_gait(&p, gait.as_ref(), &request)
+    });
+    if let (Some(g), Some(_)) = (&gait_path, rate) {
+        println!(
+            "joint trajectories follow the refined gait in {}",
+            g.display()
+        );
+    }
     match exported {
         Ok(e) => {
             for f in &e.files {

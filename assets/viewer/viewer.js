@@ -294,6 +294,30 @@ function boxAt(b, k, s) {
   });
 }
 
+// The refined gait (gait.json), when the page was rendered with one: within
+// a segment the box and the legs follow its sub-steps, linearly between them.
+const gait = data.gait || null;
+/** {seg, i, a, b, s}: the sub-steps a = i and b = i + 1 around t and the
+ * fraction s between them, or null outside every refined segment. */
+function gaitAt(t) {
+  if (!gait) return null;
+  for (const seg of gait.segments) {
+    const sub = seg.substeps;
+    if (!sub.length || t < sub[0].time - 1e-9 || t > sub[sub.length - 1].time + 1e-9) continue;
+    let i = 0;
+    while (i + 1 < sub.length && sub[i + 1].time <= t + 1e-12) i++;
+    if (i + 1 >= sub.length) return { seg, i, a: sub[i], b: sub[i], s: 0 };
+    const s = (t - sub[i].time) / (sub[i + 1].time - sub[i].time);
+    return { seg, i, a: sub[i], b: sub[i + 1], s: Math.min(1, Math.max(0, s)) };
+  }
+  return null;
+}
+function gaitLabel(g) {
+  if (!g) return '';
+  const up = g.a.swing_unit === null ? 'all feet down' : `unit ${g.a.swing_unit} swinging`;
+  return `\ngait: sub-step ${g.i + 1}/${g.seg.substeps.length} (${g.a.kind}), ${up}, stability margin ${g.a.margin.toFixed(3)} m`;
+}
+
 function faceOffset(size, face) {
   return [[size[0] / 2, 0, 0], [-size[0] / 2, 0, 0], [0, size[1] / 2, 0], [0, -size[1] / 2, 0]][face] || [0, 0, 0];
 }
@@ -327,9 +351,13 @@ function update(t) {
   now = Math.min(duration, Math.max(0, Number(t) || 0));
   const { k, s } = locate(now);
   const next = Math.min(k + 1, steps.length - 1);
+  const g = gaitAt(now);
   units.forEach((u, l) => {
     const a = steps[k].units[l].frames, b = steps[next].units[l].frames;
-    u.frames = a.map((f, j) => lerp(f.position, b[j].position, s));
+    const leg = g ? g.seg.legs.findIndex((x) => x.unit === l) : -1;
+    u.frames = leg >= 0
+      ? g.a.legs[leg].points.map((p, j) => lerp(p, g.b.legs[leg].points[j], g.s))
+      : a.map((f, j) => lerp(f.position, b[j].position, s));
     const p = u.frames.map(v3);
     u.links.forEach((m, j) => placeBetween(m, p[j], p[j + 1]));
     u.joints.forEach((m, j) => m.position.copy(p[j + 1]));
@@ -348,7 +376,7 @@ function update(t) {
         new THREE.Vector3().subVectors(at, inner).normalize());
     });
   });
-  const boxPos = sc.boxes.map((b, i) => boxAt(i, k, s));
+  const boxPos = sc.boxes.map((b, i) => (g && g.seg.box === i ? lerp(g.a.body, g.b.body, g.s) : boxAt(i, k, s)));
   boxes.forEach((m, i) => m.position.copy(v3(boxPos[i])));
   let n = 0;
   for (const c of steps[k].forces) {
@@ -364,7 +392,7 @@ function update(t) {
   for (let i = n; i < arrows.length; i++) arrows[i].visible = false;
   slider.value = String(now);
   $('clock').textContent = `${now.toFixed(3)} s / ${duration.toFixed(2)} s`;
-  $('modes').textContent = `${modeLabel(k)}   (knot time ${knotTimes[k].toFixed(3)} s, dt ${steps[k].dt === null ? '–' : steps[k].dt + ' s'})\n${connectionLabel(k)}`;
+  $('modes').textContent = `${modeLabel(k)}   (knot time ${knotTimes[k].toFixed(3)} s, dt ${steps[k].dt === null ? '–' : steps[k].dt + ' s'})\n${connectionLabel(k)}${gaitLabel(g)}`;
   $('modes').style.whiteSpace = 'pre-wrap';
   dirty = true;
 }
@@ -460,6 +488,7 @@ const api = {
     units: kinds.unit || 0, boxes: kinds.box || 0, regions: kinds.region || 0,
     goals: kinds.goal || 0, wall_anchors: kinds.wall_anchor || 0,
     ground_anchors: kinds.ground_anchor || 0, steps: steps.length,
+    gait_substeps: gait ? gait.segments.reduce((n, seg) => n + seg.substeps.length, 0) : 0,
   },
   duration,
   knotTimes,
@@ -474,10 +503,16 @@ const api = {
   jointPositions: () => units.map((u) => u.frames.map((p) => p.slice())),
   boxPositions: () => boxes.map((m) => [m.position.x, m.position.y, m.position.z]),
   visibleForces: () => arrows.filter((a) => a.visible).length,
+  /** The gait sub-step shown: {substep, swing_unit, margin}, or null. */
+  gaitState: () => {
+    const g = gaitAt(now);
+    return g ? { substep: g.i, swing_unit: g.a.swing_unit, margin: g.a.margin } : null;
+  },
   play, pause,
   state: () => ({
     time: now, step: locate(now).k, label: modeLabel(locate(now).k),
     units: api.jointPositions(), boxes: api.boxPositions(), forces: api.visibleForces(),
+    gait: api.gaitState(),
   }),
   canvasStats,
 };

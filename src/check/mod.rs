@@ -11,11 +11,14 @@
 //! reports the joint-level limits per unit and joint; it does not count
 //! towards `passed` (see README, "Executable motions").
 //!
+//! [`gait`] checks a refined gait (`gait.json`) against its plan.
+//!
 //! The checker never panics: a malformed plan (wrong counts, NaN, dangling
 //! indices) is reported as an infinite violation of `structure`, and the other
 //! families skip what they cannot read.
 
 mod executability;
+pub mod gait;
 mod geometry;
 mod logic;
 mod physics;

@@ -55,9 +55,23 @@ pub struct Exported {
 /// bad input (a sample rate out of range, unreadable frames) writes
 /// nothing; each file is written atomically.
 pub fn export(plan: &Plan, request: &ExportRequest) -> Result<Exported> {
+    export_with_gait(plan, None, request)
+}
+
+/// [`export`], with the joint trajectories following a refined gait where
+/// one is given (`gait::motion::gait_trajectory`; the gait must belong to
+/// the plan).
+pub fn export_with_gait(
+    plan: &Plan,
+    gait: Option<&crate::gait::Gait>,
+    request: &ExportRequest,
+) -> Result<Exported> {
     let trajectory = request
         .trajectory
-        .map(|(rate, _)| Trajectory::from_plan(plan, rate))
+        .map(|(rate, _)| match gait {
+            Some(g) => crate::gait::motion::gait_trajectory(plan, g, rate),
+            None => Trajectory::from_plan(plan, rate),
+        })
         .transpose()?;
     let scene = request.mjcf.map(|_| mjcf::scene(plan)).transpose()?;
     let mut files = Vec::new();

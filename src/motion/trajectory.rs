@@ -398,12 +398,34 @@ impl Trajectory {
         if plan.steps.is_empty() {
             return Err(Error::Plan("the plan has no knots".into()));
         }
+        Trajectory::from_motions(plan, &plan_motions(plan)?, rate)
+    }
+
+    /// Samples the given joint-space motions (one per unit, e.g. a plan's
+    /// with a refined gait spliced in, `gait::motion`) at `rate` Hz, with
+    /// the plan's latch events. Errors on a bad rate ([`validate_rate`]) and
+    /// on motion times that do not increase.
+    pub fn from_motions(plan: &Plan, motions: &[UnitMotion], rate: f64) -> Result<Trajectory> {
+        let first = plan.steps.first().map_or(0.0, |s| s.time);
+        let duration = plan.steps.last().map_or(0.0, |s| s.time) - first;
+        validate_rate(rate, duration)?;
+        if let Some(m) = motions.iter().find(|m| {
+            m.times.is_empty()
+                || m.times
+                    .windows(2)
+                    .any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+        }) {
+            return Err(Error::Plan(format!(
+                "the motion of unit {} has no times or times that do not increase",
+                m.unit
+            )));
+        }
         let times: Vec<f64> = sample_times(duration, rate)
             .into_iter()
             .map(|s| s + first)
             .collect();
         let limit = plan.scenario.robot.joint_speed;
-        let units = plan_motions(plan)?
+        let units = motions
             .iter()
             .map(|m| unit_trajectory(plan, m, &times, limit))
             .collect();

@@ -65,11 +65,21 @@ pub fn plan_from_json(text: &str, origin: &str) -> Result<plan::Plan> {
 /// `viewer.html`, `convergence.png`, `convergence.svg` and `forces.png`.
 /// Returns the paths written, in that order.
 pub fn write_renderings(dir: &Path, plan: &plan::Plan) -> Result<Vec<PathBuf>> {
+    write_renderings_with_gait(dir, plan, None)
+}
+
+/// [`write_renderings`] with a refined gait the viewer plays
+/// (`viewer::viewer_html_with_gait`).
+pub fn write_renderings_with_gait(
+    dir: &Path,
+    plan: &plan::Plan,
+    gait: Option<&crate::gait::Gait>,
+) -> Result<Vec<PathBuf>> {
     let html = dir.join("viewer.html");
     let conv_png = dir.join("convergence.png");
     let conv_svg = dir.join("convergence.svg");
     let forces = dir.join("forces.png");
-    write_atomic(&html, viewer::viewer_html(plan)?.as_bytes())?;
+    write_atomic(&html, viewer::viewer_html_with_gait(plan, gait)?.as_bytes())?;
     write_atomic(&conv_png, &plots::convergence_png(plan, &conv_png)?)?;
     write_atomic(
         &conv_svg,

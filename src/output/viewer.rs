@@ -6,6 +6,7 @@
 use serde::Serialize;
 
 use super::plan::Plan;
+use crate::gait::Gait;
 use crate::model::Polytope;
 use crate::scenario::Shape;
 use crate::{Error, Result};
@@ -23,6 +24,9 @@ const SLOT_VIEWER: &str = "@@VIEWER_JS@@";
 #[derive(Serialize)]
 struct ViewerData<'a> {
     plan: &'a Plan,
+    /// The refined gait, when there is one (`gait.json`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    gait: Option<&'a Gait>,
     /// Facet polygons of `plan.scenario.regions[i]`.
     regions: Vec<Vec<Vec<[f64; 3]>>>,
     /// Facet polygons of `plan.scenario.boxes[i].goal`.
@@ -47,6 +51,13 @@ fn script_safe_json(json: &str) -> String {
 /// Fails only on a region or goal whose shape is not a valid polytope (a
 /// plan whose embedded scenario validates always has valid shapes).
 pub fn viewer_html(plan: &Plan) -> Result<String> {
+    viewer_html_with_gait(plan, None)
+}
+
+/// The complete `viewer.html` of a plan that plays its refined gait, if
+/// given: within each refined segment the box and the legs follow the
+/// gait's sub-steps.
+pub fn viewer_html_with_gait(plan: &Plan, gait: Option<&Gait>) -> Result<String> {
     let s = &plan.scenario;
     let regions = s
         .regions
@@ -62,6 +73,7 @@ pub fn viewer_html(plan: &Plan) -> Result<String> {
         .collect::<Result<Vec<_>>>()?;
     let data = ViewerData {
         plan,
+        gait,
         regions,
         goals,
     };

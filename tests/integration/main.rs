@@ -10,6 +10,7 @@ mod bench;
 mod check;
 mod determinism;
 mod export;
+mod gait;
 mod hardware_lift;
 mod input_fuzz;
 mod interrupt;

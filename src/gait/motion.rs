@@ -1,0 +1,65 @@
+//! A plan's joint-space motion with its refined gait spliced in: within
+//! each refined segment the legs follow the gait's sub-steps instead of the
+//! plan's knots (the gait equals the plan at the knots, so the splice is
+//! continuous). `limms export --rate` samples these motions when a
+//! `gait.json` lies beside the plan.
+
+use super::Gait;
+use crate::check::gait::check_gait;
+use crate::motion::{plan_motions, Pose, Trajectory, UnitMotion};
+use crate::output::plan::Plan;
+use crate::{Error, Result};
+
+/// `Ok` when the gait belongs to the plan and can be read (its `structure`
+/// family holds); otherwise an error naming the problem.
+pub fn require_readable(plan: &Plan, gait: &Gait, origin: &str) -> Result<()> {
+    let report = check_gait(plan, gait, 1e-6);
+    match report.families.first() {
+        Some(f) if f.passed => Ok(()),
+        Some(f) => Err(Error::Plan(format!(
+            "{origin}: not a gait of this plan: {}",
+            f.worst
+        ))),
+        None => Err(Error::Plan(format!(
+            "{origin}: the gait check found no families"
+        ))),
+    }
+}
+
+/// Every unit's [`UnitMotion`] (`motion::plan_motions`), with each leg's
+/// knots of every segment replaced by the segment's sub-steps (base frame at
+/// the foot, the gait's angles). The gait must be readable
+/// ([`require_readable`]).
+pub fn motions_with_gait(plan: &Plan, gait: &Gait) -> Result<Vec<UnitMotion>> {
+    require_readable(plan, gait, "gait")?;
+    let mut motions = plan_motions(plan)?;
+    for seg in &gait.segments {
+        let (ta, tb) = (
+            plan.steps[seg.first_knot].time,
+            plan.steps[seg.last_knot].time,
+        );
+        for (n, leg) in seg.legs.iter().enumerate() {
+            let m = &mut motions[leg.unit];
+            let from = m.times.partition_point(|&t| t < ta);
+            let to = m.times.partition_point(|&t| t <= tb);
+            let subs = &seg.substeps;
+            m.times.splice(from..to, subs.iter().map(|s| s.time));
+            m.angles
+                .splice(from..to, subs.iter().map(|s| s.legs[n].angles));
+            m.base.splice(
+                from..to,
+                subs.iter().map(|s| Pose {
+                    position: s.legs[n].foot,
+                    rotation: s.legs[n].base_rotation,
+                }),
+            );
+        }
+    }
+    Ok(motions)
+}
+
+/// The plan sampled at `rate` Hz with its gait spliced in
+/// ([`motions_with_gait`], `Trajectory::from_motions`).
+pub fn gait_trajectory(plan: &Plan, gait: &Gait, rate: f64) -> Result<Trajectory> {
+    Trajectory::from_motions(plan, &motions_with_gait(plan, gait)?, rate)
+}
