@@ -2,7 +2,10 @@
 //! Table III (sizes, ADMM iterations, MIP / NLP / polish / total seconds,
 //! residuals, violation, check) with the median over repeats, for the
 //! limms configuration and, with `--compare paper`, a paper-like one, so
-//! speed claims are ratios measured in one process.
+//! speed claims are ratios measured in one process. [`scaling`] runs it
+//! over a scenario family of growing horizon or team size.
+
+pub mod scaling;
 
 use std::sync::atomic::{AtomicBool, Ordering};
 

@@ -10,6 +10,7 @@ use std::sync::Arc;
 use clap::{Parser, Subcommand};
 
 use limms::admm::ModeSearch;
+use limms::bench::scaling::{scaling, Sweep};
 use limms::bench::{bench, BenchConfig};
 use limms::compare::{compare, Variant};
 use limms::output::plan::Plan;
@@ -86,7 +87,7 @@ enum Command {
     },
     /// Plan scenarios and print the paper's Table III figures (median over
     /// repeats); with `--compare paper`, also a paper-like configuration and
-    /// the time ratio.
+    /// the time ratio; with `--scaling`, time versus horizon or team size.
     Bench {
         /// Built-in scenario names or TOML paths (default: every built-in).
         scenarios: Vec<String>,
@@ -96,6 +97,19 @@ enum Command {
         /// Also run this configuration and print paper / limms time ratios.
         #[arg(long, value_enum)]
         compare: Option<CompareArg>,
+        /// Instead of scenarios, plan the family of scenarios/scaling.toml at
+        /// growing horizon T (10, 15, 20, 30; 1 unit) or unit count L (1, 2,
+        /// 4, 8 at T = 5; extra units held free) and plot the seconds
+        /// (DIR/scaling-<sweep>.png).
+        #[arg(long, value_enum, conflicts_with_all = ["scenarios", "compare"])]
+        scaling: Option<ScalingArg>,
+        /// The sizes to sweep instead of the defaults, comma-separated
+        /// (T from 2 to 60, L from 1 to 8).
+        #[arg(long, value_delimiter = ',', requires = "scaling")]
+        sizes: Vec<usize>,
+        /// Directory of the scaling plot (default: out/scaling).
+        #[arg(long, requires = "scaling")]
+        out: Option<PathBuf>,
         #[command(flatten)]
         settings: SettingsArgs,
         /// Also write every run and the medians as JSON to this file.
@@ -287,6 +301,12 @@ enum CompareArg {
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
+enum ScalingArg {
+    Horizon,
+    Units,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
 enum ModesArg {
     WhenStalled,
     EveryIteration,
@@ -345,11 +365,28 @@ fn main() -> ExitCode {
             json,
         } => run_compare(&scenario, &variants, &settings, json.as_deref()),
         Command::Bench {
+            scaling: Some(sweep),
+            repeat,
+            sizes,
+            out,
+            settings,
+            json,
+            ..
+        } => {
+            let sweep = match sweep {
+                ScalingArg::Horizon => Sweep::Horizon,
+                ScalingArg::Units => Sweep::Units,
+            };
+            let out = out.unwrap_or_else(|| PathBuf::from("out/scaling"));
+            run_scaling(sweep, &sizes, repeat, &settings, &out, json.as_deref())
+        }
+        Command::Bench {
             scenarios,
             repeat,
             compare,
             settings,
             json,
+            ..
         } => run_bench(&scenarios, repeat, compare, &settings, json.as_deref()),
         Command::Render { plan, out } => run_render(&plan, out),
         Command::Export {
@@ -533,6 +570,54 @@ fn report_end(report: &impl serde::Serialize, json: Option<&Path>, stop: &Atomic
     ExitCode::SUCCESS
 }
 
+/// `--repeat 0` as an error, else `None`.
+fn check_repeat(repeat: usize) -> Option<Error> {
+    (repeat == 0).then(|| Error::invalid("command line", "--repeat", 0, "an integer ≥ 1"))
+}
+
+fn run_scaling(
+    sweep: Sweep,
+    sizes: &[usize],
+    repeat: usize,
+    settings: &SettingsArgs,
+    out: &Path,
+    json: Option<&Path>,
+) -> ExitCode {
+    if let Some(e) = check_repeat(repeat) {
+        return fail(e);
+    }
+    let settings = match settings.plan_settings() {
+        Ok(p) => p,
+        Err(e) => return fail(e),
+    };
+    let sizes = if sizes.is_empty() {
+        sweep.default_sizes()
+    } else {
+        sizes
+    };
+    let stop = stop_on_ctrl_c();
+    let mut reporter = Reporter::new(Output::Human);
+    let mut current = (String::new(), usize::MAX);
+    let report = scaling(sweep, sizes, repeat, &settings, &stop, &mut |name, k, e| {
+        if (name, k) != (current.0.as_str(), current.1) {
+            current = (name.to_string(), k);
+            reporter.line(&format!("bench: `{name}` (run {})", k + 1));
+        }
+        reporter.progress(e)
+    });
+    reporter.finish();
+    let report = match report {
+        Ok(r) => r,
+        Err(e) => return fail(e),
+    };
+    print!("{report}");
+    match report.write_png(out) {
+        Ok(path) => println!("wrote {}", path.display()),
+        Err(e) => return fail(e),
+    }
+    report_end(&report, json, &stop)
+}
+
 fn run_bench(
     names: &[String],
     repeat: usize,
@@ -540,13 +625,8 @@ fn run_bench(
     settings: &SettingsArgs,
     json: Option<&Path>,
 ) -> ExitCode {
-    if repeat == 0 {
-        return fail(Error::invalid(
-            "command line",
-            "--repeat",
-            0,
-            "an integer ≥ 1",
-        ));
+    if let Some(e) = check_repeat(repeat) {
+        return fail(e);
     }
     let names: Vec<String> = if names.is_empty() {
         builtin_names().iter().map(|n| n.to_string()).collect()

@@ -1,7 +1,8 @@
 //! Plots of a plan, drawn with `plotters`: `convergence.png` / `.svg` (the
 //! ADMM consensus residuals per iteration, log scale, like the paper's
 //! convergence figure) and `forces.png` (contact force norms over time with
-//! the f_max line).
+//! the f_max line), and the seconds-versus-size plot of
+//! `limms bench --scaling`.
 //!
 //! Text is rendered with `ab_glyph` and the DejaVu Sans font embedded from
 //! `assets/fonts/`, so plotting needs no system font library.
@@ -349,6 +350,95 @@ fn draw_forces<DB: DrawingBackend>(
         }
     }
     draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)
+}
+
+/// Draws seconds versus a size: one line with markers per series (the
+/// first, the total, thicker), integer x ticks at the sizes.
+fn draw_seconds<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    x_desc: &str,
+    series: &[Series],
+) -> Drawn {
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let points = || {
+        series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+    };
+    let (x_lo, x_hi) = points().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+        (lo.min(p.0), hi.max(p.0))
+    });
+    let (x_lo, x_hi) = if x_lo.is_finite() {
+        (x_lo, x_hi.max(x_lo + 1.0))
+    } else {
+        (0.0, 1.0)
+    };
+    let pad = 0.05 * (x_hi - x_lo);
+    let top = points().map(|p| p.1).fold(0.0f64, f64::max) * 1.1;
+    let top = if top > 0.0 { top } else { 1.0 };
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, (FAMILY, 20))
+        .margin(16)
+        .x_label_area_size(44)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x_lo - pad..x_hi + pad, 0.0..top)
+        .map_err(e)?;
+    let mut sizes: Vec<f64> = points().map(|p| p.0).collect();
+    sizes.sort_by(f64::total_cmp);
+    sizes.dedup();
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc("seconds")
+        .x_labels(((x_hi - x_lo) as usize + 1).min(40))
+        .x_label_formatter(&|x| {
+            if sizes.iter().any(|s| (s - x).abs() < 1e-9) {
+                format!("{x:.0}")
+            } else {
+                String::new()
+            }
+        })
+        .label_style((FAMILY, 14))
+        .axis_desc_style((FAMILY, 16))
+        .draw()
+        .map_err(e)?;
+    for (i, s) in series.iter().enumerate() {
+        let c = color(i);
+        let width = if i == 0 { 3 } else { 2 };
+        let pts: Vec<(f64, f64)> = s
+            .points
+            .iter()
+            .copied()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .collect();
+        chart
+            .draw_series(LineSeries::new(pts.clone(), c.stroke_width(width)))
+            .map_err(e)?;
+        chart
+            .draw_series(pts.iter().map(|&p| Circle::new(p, 4, c.filled())))
+            .map_err(e)?
+            .label(s.label.clone())
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(width))
+            });
+    }
+    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)
+}
+
+/// Pixel size of a seconds-versus-size plot ([`seconds_png`]).
+pub const SECONDS_SIZE: (u32, u32) = (960, 600);
+
+/// A plot of seconds versus a size (`limms bench --scaling`), as PNG bytes
+/// ([`SECONDS_SIZE`]): `series` are (size, seconds) lines, the first drawn
+/// thicker; `x_desc` labels the size axis. `path` only names the file in
+/// errors.
+pub fn seconds_png(title: &str, x_desc: &str, series: &[Series], path: &Path) -> Result<Vec<u8>> {
+    png_bytes(path, SECONDS_SIZE, &|root| {
+        draw_seconds(root, title, x_desc, series)
+    })
 }
 
 /// `convergence.png` of a plan, as PNG bytes ([`CONVERGENCE_SIZE`]).

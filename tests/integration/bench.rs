@@ -3,31 +3,39 @@
 //! with the scenario. The figures themselves are measured by the bench,
 //! not asserted here.
 
-use crate::common::{limms, temp_dir};
+use std::path::Path;
 
-#[test]
-fn bench_prints_the_table_and_writes_the_json_report() {
-    let dir = temp_dir("bench");
+use crate::common::{assert_no_temp_files, decode_png, limms, std_dev, temp_dir};
+
+/// Runs `limms bench ARGS --json DIR/bench.json`, asserts exit 0 and a
+/// table header with `columns`, and returns stdout and the parsed JSON.
+fn bench_json(dir: &Path, args: &[&str], columns: &[&str]) -> (String, serde_json::Value) {
     let json = dir.join("bench.json");
-    let (code, stdout, stderr) = limms(&[
-        "bench",
-        "tests/fixtures/scenario-logic.toml",
-        "--iterations",
-        "1",
-        "--json",
-        json.to_str().unwrap(),
-    ]);
+    let mut all = vec!["bench"];
+    all.extend_from_slice(args);
+    all.extend_from_slice(&["--json", json.to_str().unwrap()]);
+    let (code, stdout, stderr) = limms(&all);
     assert_eq!(code, 0, "{stderr}");
     assert!(stdout.contains("machine: "), "{stdout}");
     let header = stdout
         .lines()
         .find(|l| l.starts_with("scenario"))
         .expect("a table header");
-    for column in ["MIP s", "NLP s", "polish s", "total s", "max viol", "check"] {
+    for column in columns {
         assert!(header.contains(column), "{header}");
     }
-    let report: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let report = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    (stdout, report)
+}
+
+#[test]
+fn bench_prints_the_table_and_writes_the_json_report() {
+    let dir = temp_dir("bench");
+    let (stdout, report) = bench_json(
+        &dir,
+        &["tests/fixtures/scenario-logic.toml", "--iterations", "1"],
+        &["MIP s", "NLP s", "polish s", "total s", "max viol", "check"],
+    );
     let runs = report["runs"].as_array().unwrap();
     assert_eq!(runs.len(), 1);
     let run = &runs[0];
@@ -73,4 +81,81 @@ fn bench_rejects_zero_repeats_and_unknown_scenarios() {
     let (code, _, stderr) = limms(&["bench", "no-such-scenario"]);
     assert_eq!(code, 2, "{stderr}");
     assert!(stderr.contains("no-such-scenario"), "{stderr}");
+}
+
+/// `limms bench --scaling horizon` on the two smallest horizons, one ADMM
+/// iteration each: a table row per size, a drawn PNG, and a JSON report
+/// whose runs carry the swept horizon.
+#[test]
+fn bench_scaling_prints_a_row_per_size_and_plots_it() {
+    let dir = temp_dir("bench-scaling");
+    let out = dir.to_str().unwrap();
+    let (stdout, report) = bench_json(
+        &dir,
+        &[
+            "--scaling",
+            "horizon",
+            "--sizes",
+            "2,3",
+            "--iterations",
+            "1",
+            "--out",
+            out,
+        ],
+        &[
+            "T", "cont.", "bin.", "rows", "iter", "MIP s", "NLP s", "polish s", "total s",
+            "max viol", "check",
+        ],
+    );
+    assert!(
+        stdout.contains("scaling: horizon T (knots) = 2, 3 on `scaling`"),
+        "{stdout}"
+    );
+    for name in ["scaling-T2 ", "scaling-T3 "] {
+        assert!(
+            stdout.lines().any(|l| l.starts_with(name)),
+            "{name}: {stdout}"
+        );
+    }
+    // The plot: a PNG (magic bytes), drawn on (not blank).
+    let png = dir.join("scaling-horizon.png");
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    let (w, h, luma) = decode_png(&png);
+    assert_eq!((w, h), (960, 600));
+    assert!(std_dev(&luma) > 1.0);
+    assert_no_temp_files(&dir);
+    assert_eq!(report["sweep"], "horizon");
+    assert_eq!(report["family"], "scaling");
+    assert_eq!(report["sizes"], serde_json::json!([2, 3]));
+    assert!(report["machine"].as_str().unwrap().contains("cores"));
+    let runs = report["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 2);
+    for (run, t) in runs.iter().zip([2, 3]) {
+        assert_eq!(run["knots"], t);
+        assert_eq!(run["units"], 1);
+        for k in ["continuous", "binary", "rows", "iterations"] {
+            assert!(run[k].is_u64(), "{k}: {run}");
+        }
+        for k in [
+            "mip_seconds",
+            "nlp_seconds",
+            "polish_seconds",
+            "total_seconds",
+        ] {
+            assert!(run[k].is_f64(), "{k}: {run}");
+        }
+        assert!(run["status"].is_string(), "{run}");
+    }
+    assert_eq!(report["rows"].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn bench_scaling_rejects_sizes_out_of_range() {
+    let (code, _, stderr) = limms(&["bench", "--scaling", "units", "--sizes", "2,9"]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(
+        stderr.contains("--sizes") && stderr.contains("1 to 8"),
+        "{stderr}"
+    );
 }
