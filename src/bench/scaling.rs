@@ -2,14 +2,15 @@
 //! the horizon T and with the number of units L on one scenario family.
 //!
 //! The family is data, not a planner mode: `scenarios/scaling.toml` (a
-//! room, two wall anchors, one box that starts inside its goal, a goal that
-//! is only a cost) with its horizon set to T, or with L units. Every unit
-//! but unit 0 is held in free mode by a `[[require]]` rule, so the extra
-//! units stay idle on the floor (the separating planes keep them apart)
-//! while the formulation carries all their variables. Nothing has to move,
-//! so the sweep measures how the cost of the formulation grows, not the
-//! difficulty of a task. Each size is planned by [`bench`](super::bench),
-//! so the table, the JSON and the timing are those of `limms bench`.
+//! room, two wall anchors, one box that starts at the centre of its goal,
+//! a goal that is only a cost) with its horizon set to T, or with L units.
+//! Every unit but unit 0 is held in free mode by a `[[require]]` rule, so
+//! the extra units stay idle on the floor (the separating planes keep them
+//! apart) while the formulation carries all their variables. Nothing has
+//! to move, so the sweep measures how the cost of the formulation grows,
+//! not the difficulty of a task. Each size is planned by
+//! [`bench`](super::bench), so the table, the JSON and the timing are
+//! those of `limms bench`.
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;

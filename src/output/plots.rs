@@ -353,7 +353,8 @@ fn draw_forces<DB: DrawingBackend>(
 }
 
 /// Draws seconds versus a size: one line with markers per series (the
-/// first, the total, thicker), integer x ticks at the sizes.
+/// first, the total, thicker); the x axis is integral, labelled at the
+/// sizes only.
 fn draw_seconds<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     title: &str,
@@ -362,45 +363,44 @@ fn draw_seconds<DB: DrawingBackend>(
 ) -> Drawn {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     root.fill(&WHITE).map_err(e)?;
-    let points = || {
-        series
+    // (size, seconds) with the size rounded to an integer: sizes are counts.
+    let finite = |s: &Series| -> Vec<(i64, f64)> {
+        s.points
             .iter()
-            .flat_map(|s| s.points.iter())
             .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .map(|p| (p.0.round() as i64, p.1))
+            .collect()
     };
-    let (x_lo, x_hi) = points().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-        (lo.min(p.0), hi.max(p.0))
-    });
-    let (x_lo, x_hi) = if x_lo.is_finite() {
-        (x_lo, x_hi.max(x_lo + 1.0))
-    } else {
-        (0.0, 1.0)
+    let all: Vec<(i64, f64)> = series.iter().flat_map(finite).collect();
+    let mut sizes: Vec<i64> = all.iter().map(|p| p.0).collect();
+    sizes.sort_unstable();
+    sizes.dedup();
+    let (x_lo, x_hi) = match (sizes.first(), sizes.last()) {
+        (Some(&lo), Some(&hi)) => (lo - 1, hi + 1),
+        _ => (0, 2),
     };
-    let pad = 0.05 * (x_hi - x_lo);
-    let top = points().map(|p| p.1).fold(0.0f64, f64::max) * 1.1;
+    let top = all.iter().map(|p| p.1).fold(0.0f64, f64::max) * 1.1;
     let top = if top > 0.0 { top } else { 1.0 };
     let mut chart = ChartBuilder::on(root)
         .caption(title, (FAMILY, 20))
         .margin(16)
         .x_label_area_size(44)
         .y_label_area_size(64)
-        .build_cartesian_2d(x_lo - pad..x_hi + pad, 0.0..top)
+        .build_cartesian_2d(x_lo..x_hi, 0.0..top)
         .map_err(e)?;
-    let mut sizes: Vec<f64> = points().map(|p| p.0).collect();
-    sizes.sort_by(f64::total_cmp);
-    sizes.dedup();
     chart
         .configure_mesh()
         .x_desc(x_desc)
         .y_desc("seconds")
-        .x_labels(((x_hi - x_lo) as usize + 1).min(40))
+        .x_labels((x_hi - x_lo + 1).clamp(2, 80) as usize)
         .x_label_formatter(&|x| {
-            if sizes.iter().any(|s| (s - x).abs() < 1e-9) {
-                format!("{x:.0}")
+            if sizes.contains(x) {
+                x.to_string()
             } else {
                 String::new()
             }
         })
+        .max_light_lines(1)
         .label_style((FAMILY, 14))
         .axis_desc_style((FAMILY, 16))
         .draw()
@@ -408,12 +408,7 @@ fn draw_seconds<DB: DrawingBackend>(
     for (i, s) in series.iter().enumerate() {
         let c = color(i);
         let width = if i == 0 { 3 } else { 2 };
-        let pts: Vec<(f64, f64)> = s
-            .points
-            .iter()
-            .copied()
-            .filter(|p| p.0.is_finite() && p.1.is_finite())
-            .collect();
+        let pts = finite(s);
         chart
             .draw_series(LineSeries::new(pts.clone(), c.stroke_width(width)))
             .map_err(e)?;
