@@ -241,3 +241,74 @@ fn viewer_screenshot_is_not_blank() {
     assert!(std_dev(&band) > 3.0, "the 3D view looks blank");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The real quadruped-walk plan (`tests/fixtures/quadruped-walk.plan.json`)
+/// refined into a crawl: the viewer plays the gait's sub-steps, not the
+/// knots, inside the quadruped segment.
+#[test]
+fn viewer_plays_the_refined_gait() {
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/quadruped-walk.plan.json");
+    let p = limms::output::read_plan(&path).expect("the quadruped fixture reads");
+    let gait = limms::gait::refine_gait(&p, &limms::gait::GaitSettings::default())
+        .expect("the quadruped-walk plan refines");
+    let dir = temp_dir("browser-gait");
+    limms::output::write_renderings_with_gait(&dir, &p, Some(&gait)).unwrap();
+    let seg = &gait.segments[0];
+    // The first sub-step with a leg in the air, and halfway to the next one.
+    let i = seg
+        .substeps
+        .iter()
+        .position(|s| s.swing_unit.is_some() && s.knot.is_none())
+        .expect("a swing");
+    let (a, b) = (&seg.substeps[i], &seg.substeps[i + 1]);
+    let mid = 0.5 * (a.time + b.time);
+    let url = format!(
+        "file://{}#selftest={},{mid}",
+        dir.join("viewer.html").display(),
+        a.time
+    );
+    let dom = run_chromium(&url, "--dump-dom", &dir.join("profile"));
+    let state = selftest_state(&dom);
+    assert_eq!(state["ok"], true, "{state}");
+    let total: usize = gait.segments.iter().map(|s| s.substeps.len()).sum();
+    assert_eq!(state["counts"]["gait_substeps"], total as u64);
+    let samples = state["samples"].as_array().expect("samples");
+    assert_eq!(samples[0]["gait"]["substep"], i as u64, "{}", samples[0]);
+    assert_eq!(
+        samples[0]["gait"]["swing_unit"],
+        a.swing_unit.map(|u| u as u64).unwrap()
+    );
+    let units = |k: usize| positions(&samples[k]["units"]);
+    let legs = |u: f64| -> Vec<(usize, Vec<[f64; 3]>)> {
+        a.legs
+            .iter()
+            .zip(&b.legs)
+            .map(|(la, lb)| {
+                let pts = la
+                    .points
+                    .iter()
+                    .zip(&lb.points)
+                    .map(|(pa, pb)| [0, 1, 2].map(|k| pa[k] + u * (pb[k] - pa[k])))
+                    .collect();
+                (la.unit, pts)
+            })
+            .collect()
+    };
+    for (k, u) in [(0, 0.0), (1, 0.5)] {
+        let shown = units(k);
+        for (unit, want) in legs(u) {
+            let d = max_diff(&shown[unit..=unit], &[want]);
+            assert!(d < 1e-9, "sample {k}: unit {unit} is {d} m off the gait");
+        }
+    }
+    // Between the knots the legs follow the gait, not the knots' blend.
+    let t = a.time;
+    let k = p.steps.iter().rposition(|s| s.time <= t).unwrap();
+    let s = (t - p.steps[k].time) / (p.steps[k + 1].time - p.steps[k].time);
+    assert!(
+        max_diff(&units(0), &plan_positions(&p, k, s)) > 0.01,
+        "the viewer shows the knots' blend, not the gait"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -6,13 +6,13 @@
 //!
 //! | family | what is verified | violation |
 //! |---|---|---|
-//! | `structure` | version 1, the plan's scenario; each segment's knots in range and, at each of them, its box in `quadruped_body` on its four legs (tip on the listed face); sub-step times strictly increasing from the first knot's time to the last's, every knot of the segment a sub-step at its time; 4 legs per sub-step in segment order, 8 points each, every number finite; `order` the four leg units | ∞, or the time error (s) |
+//! | `structure` | version 1, the plan's scenario; each segment's knots in range and, at each of them, its box in `quadruped_body` on its four legs (the listed end on the listed face); sub-step times strictly increasing from the first knot's time to the last's, every knot of the segment a sub-step at its time; 4 legs per sub-step in segment order, 8 points each, every number finite; `order` the four leg units | ∞, or the time error (s) |
 //! | `knots` | at a knot sub-step, body = the plan's box centre, every point = the plan's frame origin, a foot in stance exactly when the plan's unit has ground contact | m; 1 for a phase |
 //! | `stance` | a foot in stance at two consecutive sub-steps does not move: ‖Δp_f‖ ≤ 1e-9 m (this family's tolerance is min(tolerance, 1e-9)) | m |
 //! | `clearance` | a foot in stance stands on a floor (\|z − floor\|); a foot in `swing` is ≥ h − tol above the floor below it (h = `settings.clearance`); in `lift` / `land` it is not below the floor; every frame point of every leg lies in some scenario region (no link through the floor) | m |
 //! | `schedule` | at most one foot off the ground per sub-step (and it is `swing_unit`); each swing (a maximal run of non-stance sub-steps of one leg) runs lift* swing* land*; each swing is by the successor, in the cyclic `order`, of the leg that swung before | 1 per broken rule |
 //! | `stability` | the centre of mass c of the box (`mass`, at `body`) and the four legs (each link's mass at the midpoint of its two points) projects into the support polygon of the stance feet: margin = signed distance to its edges ≥ 0 (fewer than 3 stance feet: ∞) | m (−margin) |
-//! | `kinematics` | forward kinematics of (foot, `base_rotation`, `angles`) reproduces `points`; `base_rotation` orthonormal; the tip (point 7) at the box face anchor p_B + o[s] with its link axis x₆ = −n_s | m; unitless for directions |
+//! | `kinematics` | forward kinematics of (`points[0]`, `base_rotation`, `angles`) reproduces `points`; `base_rotation` orthonormal; `foot` is the free end (point 0, or 7 for a base-latched leg); the latched end (point 7, or 0) at the box face anchor p_B + o[s] with its link pointing into the face (x₆ = −n_s, or x₀ = n_s) | m; unitless for directions |
 //!
 //! Joint speeds |Δθ|/Δt between sub-steps are reported against
 //! `robot.joint_speed`, not counted.
@@ -22,7 +22,7 @@ use serde::Serialize;
 use super::v3::{add, dist, g, gv, orthonormality_error, scale, V3};
 use super::Acc;
 use crate::formulation::{BoxMode, ContactKind, EndName, Target};
-use crate::gait::{FootPhase, Gait, GaitSegment, GAIT_VERSION};
+use crate::gait::{FootPhase, Gait, GaitLeg, GaitSegment, GAIT_VERSION};
 use crate::model::{face_offset, Polytope, FACE_NORMALS, FRAMES, LINKS};
 use crate::motion::rotation::{axis_of, Axis};
 use crate::motion::{forward_kinematics, Pose, JOINTS};
@@ -152,19 +152,20 @@ impl Scene<'_> {
             .max(0.0)
     }
 
-    /// Whether unit `l` at knot `t` stands on box `b`'s face `face` by its tip.
-    fn leg_on(&self, t: usize, l: usize, b: usize, face: usize) -> bool {
+    /// Whether `leg`'s unit at knot `t` stands on box `b`'s face by its
+    /// latched end.
+    fn leg_on(&self, t: usize, leg: &GaitLeg, b: usize) -> bool {
         self.plan
             .steps
             .get(t)
-            .and_then(|s| s.units.get(l))
+            .and_then(|s| s.units.get(leg.unit))
             .is_some_and(|u| {
                 u.connections.iter().any(|c| {
-                    c.end == EndName::Tip
+                    c.end == leg.latch
                         && c.to
                             == Target::BoxAnchor {
                                 box_index: b,
-                                face,
+                                face: leg.face,
                                 contact: ContactKind::Leg,
                             }
                 })
@@ -225,12 +226,12 @@ fn structure_problems(sc: &Scene, seg: &GaitSegment, k: usize) -> Vec<(f64, Stri
             );
         }
         for leg in &seg.legs {
-            if !sc.leg_on(t, leg.unit, seg.box_index, leg.face) {
+            if !sc.leg_on(t, leg, seg.box_index) {
                 push(
                     f64::INFINITY,
                     format!(
-                        "unit {} is not a leg on face {} at knot {t}",
-                        leg.unit, leg.face
+                        "unit {} is not a leg on face {} by its {:?} at knot {t}",
+                        leg.unit, leg.face, leg.latch
                     ),
                 );
             }
@@ -240,24 +241,19 @@ fn structure_problems(sc: &Scene, seg: &GaitSegment, k: usize) -> Vec<(f64, Stri
         push(f64::INFINITY, "no sub-steps".into());
         return bad;
     };
-    push(
-        (first.time - plan.steps[seg.first_knot].time).abs(),
-        format!(
-            "first sub-step at {} s, knot {} at {} s",
-            g(first.time),
-            seg.first_knot,
-            g(plan.steps[seg.first_knot].time)
-        ),
-    );
-    push(
-        (last.time - plan.steps[seg.last_knot].time).abs(),
-        format!(
-            "last sub-step at {} s, knot {} at {} s",
-            g(last.time),
-            seg.last_knot,
-            g(plan.steps[seg.last_knot].time)
-        ),
-    );
+    for (which, s, t) in [
+        ("first", first, seg.first_knot),
+        ("last", last, seg.last_knot),
+    ] {
+        push(
+            (s.time - plan.steps[t].time).abs(),
+            format!(
+                "{which} sub-step at {} s, knot {t} at {} s",
+                g(s.time),
+                g(plan.steps[t].time)
+            ),
+        );
+    }
     for (i, w) in seg.substeps.windows(2).enumerate() {
         if w[1].time.partial_cmp(&w[0].time) != Some(std::cmp::Ordering::Greater) {
             push(
@@ -434,8 +430,9 @@ fn check_segment(
                     )
                 });
             }
+            let gleg = seg.legs[n];
             let base = Pose {
-                position: leg.foot,
+                position: leg.points.first().copied().unwrap_or(leg.foot),
                 rotation: leg.base_rotation,
             };
             let fk = forward_kinematics(robot, &base, &leg.angles);
@@ -457,22 +454,43 @@ fn check_segment(
                     )
                 });
             }
-            let face = seg.legs[n].face;
-            let anchor = add(s.body, face_offset(size, face));
-            kinematics.add(dist(fk[FRAMES - 1].position, anchor), || {
+            let foot = fk[gleg.foot_frame()].position;
+            kinematics.add(dist(foot, leg.foot), || {
                 format!(
-                    "{}: unit {}'s tip {} is off its box face anchor {}",
+                    "{}: unit {}'s foot {} is not its free end {}",
                     at(i, s.time),
                     leg.unit,
-                    gv(fk[FRAMES - 1].position),
+                    gv(leg.foot),
+                    gv(foot)
+                )
+            });
+            // The latched end, and its link axis pointing out of the unit.
+            let face = gleg.face;
+            let (latch, dir) = match gleg.latch {
+                EndName::Tip => (
+                    fk[FRAMES - 1].position,
+                    axis_of(&fk[FRAMES - 2].rotation, Axis::X),
+                ),
+                EndName::Base => (
+                    fk[0].position,
+                    axis_of(&fk[0].rotation, Axis::X).map(|x| -x),
+                ),
+            };
+            let anchor = add(s.body, face_offset(size, face));
+            kinematics.add(dist(latch, anchor), || {
+                format!(
+                    "{}: unit {}'s latched {:?} {} is off its box face anchor {}",
+                    at(i, s.time),
+                    leg.unit,
+                    gleg.latch,
+                    gv(latch),
                     gv(anchor)
                 )
             });
-            let dir = axis_of(&fk[FRAMES - 2].rotation, Axis::X);
             let want = FACE_NORMALS[face].map(|x| -x);
             kinematics.add(dist(dir, want), || {
                 format!(
-                    "{}: unit {}'s tip points along {}, not into face {face}",
+                    "{}: unit {}'s latched end points along {}, not into face {face}",
                     at(i, s.time),
                     leg.unit,
                     gv(dir)

@@ -3,15 +3,19 @@
 
 use rayon::prelude::*;
 
-use super::ik::{solve_leg, LegPose, LegTask};
+use super::ik::{solve_leg, IkFailure, LegPose, LegTask};
 use super::{
-    FootPhase, GaitLeg, GaitSegment, GaitSettings, LegSample, Segment, SubStep, SubStepKind,
+    reverse_chain, symmetric_unit, FootPhase, GaitLeg, GaitSegment, GaitSettings, LegSample,
+    Segment, SubStep, SubStepKind,
 };
 use crate::check::gait::{floor_below, support_margin};
 use crate::check::v3::{add, dist, scale, sub, V3};
+use crate::formulation::EndName;
 use crate::model::{face_offset, World, FACE_NORMALS, FRAMES};
+use crate::motion::rotation::M3;
 use crate::motion::rotation::{from_quaternion, quaternion, same_hemisphere, slerp};
-use crate::motion::{UnitMotion, JOINTS};
+use crate::motion::{forward_kinematics, UnitMotion, JOINTS};
+use crate::motion::{Angles, Pose};
 use crate::output::plan::Plan;
 use crate::scenario::Robot;
 use crate::{Error, Result};
@@ -20,6 +24,15 @@ use crate::{Error, Result};
 const MOVED: f64 = 1e-9;
 /// Forward-difference step of the body's centre-of-mass Jacobian, m.
 const BODY_STEP: f64 = 1e-3;
+/// The most parts a leg's move between sub-steps is split into when its
+/// inverse kinematics does not converge in one.
+const HOMOTOPY_SPLITS: usize = 16;
+/// Reach every leg keeps in hand when the body's target is chosen, m.
+const REACH_SLACK: f64 = 0.02;
+/// Half-width of the square the body's target is searched in, m.
+const TARGET_SEARCH: f64 = 0.4;
+/// Grid step of that search, m.
+const TARGET_GRID: f64 = 0.01;
 
 fn lerp(a: V3, b: V3, u: f64) -> V3 {
     add(a, scale(sub(b, a), u))
@@ -57,7 +70,7 @@ impl Ctx<'_> {
     }
 
     fn knot_foot(&self, t: usize, i: usize) -> V3 {
-        self.plan.steps[t].units[self.leg(i).unit].frames[0].position
+        self.motions[self.leg(i).unit].base[t].position
     }
 
     fn grounded(&self, t: usize, i: usize) -> bool {
@@ -118,18 +131,54 @@ impl Ctx<'_> {
     }
 
     /// Every leg placed for `body` and `feet`, from `from`'s poses.
+    ///
+    /// When a leg's inverse kinematics does not converge from its last pose
+    /// (the foot and the box moved too far for the local solve), the move
+    /// from `from` is split into 2, 4, … [`HOMOTOPY_SPLITS`] equal parts,
+    /// each solved from the one before: a continuation that follows the
+    /// same branch of the chain. Failing that, the plan's configurations
+    /// (interpolated, then the two knots') are tried as starts; such a
+    /// switch of branch shows up as joint speed ([`super::max_joint_speed`]).
     fn place(
         &self,
         t: usize,
         time: f64,
         body: V3,
         feet: &[V3],
-        from: &[LegPose],
+        from: &State,
     ) -> Result<Vec<LegPose>> {
         (0..feet.len())
             .map(|i| {
-                let task = self.task(i, body, feet[i]);
-                solve_leg(self.robot, &task, &from[i], &self.reference(t, i, time)).map_err(|e| {
+                let solve = |body: V3, foot: V3, start: &LegPose| {
+                    solve_leg(
+                        self.robot,
+                        &self.task(i, body, foot),
+                        start,
+                        &self.reference(t, i, time),
+                    )
+                };
+                let mut result = solve(body, feet[i], &from.poses[i]);
+                let mut parts = 2;
+                while matches!(result, Err(IkFailure::NotConverged(_))) && parts <= HOMOTOPY_SPLITS {
+                    result = (1..=parts).try_fold(from.poses[i], |pose, k| {
+                        let u = k as f64 / parts as f64;
+                        solve(lerp(from.body, body, u), lerp(from.feet[i], feet[i], u), &pose)
+                    });
+                    parts *= 2;
+                }
+                // Last, the plan's own configurations as starts: the
+                // interpolated one, then the two knots'.
+                for start in [
+                    self.reference(t, i, time),
+                    self.knot_pose(t, i),
+                    self.knot_pose(t + 1, i),
+                ] {
+                    if !matches!(result, Err(IkFailure::NotConverged(_))) {
+                        break;
+                    }
+                    result = solve(body, feet[i], &start);
+                }
+                result.map_err(|e| {
                     Error::Plan(format!(
                         "gait refinement: at t = {time:.3} s (between knots {t} and {}), leg unit {} \
                          with its foot at ({:.3}, {:.3}, {:.3}) and the box at ({:.3}, {:.3}, {:.3}): {e}",
@@ -162,12 +211,14 @@ impl Ctx<'_> {
         scale(c, 1.0 / m)
     }
 
+    /// m_leg: the mass of one leg unit (its links), kg.
+    fn leg_mass(&self) -> f64 {
+        (0..FRAMES - 1).map(|j| self.robot.link_mass(j)).sum()
+    }
+
     /// (m_box + ½ m_legs) / m: about how far c moves when the body moves 1 m.
     fn riding_share(&self) -> f64 {
-        let legs = 4.0
-            * (0..FRAMES - 1)
-                .map(|j| self.robot.link_mass(j))
-                .sum::<f64>();
+        let legs = 4.0 * self.leg_mass();
         (self.box_mass + 0.5 * legs) / (self.box_mass + legs)
     }
 
@@ -191,7 +242,7 @@ impl Ctx<'_> {
         phases: &[FootPhase],
         from: &State,
     ) -> Result<State> {
-        let poses = self.place(t, time, body, feet, &from.poses)?;
+        let poses = self.place(t, time, body, feet, from)?;
         Ok(State {
             body,
             feet: feet.to_vec(),
@@ -261,6 +312,22 @@ impl Ctx<'_> {
         Ok(s)
     }
 
+    /// Leg `i`'s pose (read from its foot) in the unit's own convention:
+    /// (R₀, θ, the 8 points base to tip).
+    fn unit_pose(&self, i: usize, pose: &LegPose, foot: V3) -> (M3, Angles, Vec<V3>) {
+        let frames = pose.frames(self.robot, foot);
+        let mut points: Vec<V3> = frames.iter().map(|f| f.position).collect();
+        match self.leg(i).latch {
+            EndName::Tip => (pose.base, pose.angles, points),
+            EndName::Base => {
+                let (base, angles) =
+                    reverse_chain(self.robot, &frames[FRAMES - 2].rotation, &pose.angles);
+                points.reverse();
+                (base, angles, points)
+            }
+        }
+    }
+
     fn sample(&self, time: f64, knot: Option<usize>, kind: SubStepKind, s: &State) -> SubStep {
         let swing_unit = s
             .phases
@@ -268,17 +335,16 @@ impl Ctx<'_> {
             .position(|p| *p != FootPhase::Stance)
             .map(|i| self.leg(i).unit);
         let legs = (0..s.feet.len())
-            .map(|i| LegSample {
-                unit: self.leg(i).unit,
-                phase: s.phases[i],
-                foot: s.feet[i],
-                base_rotation: s.poses[i].base,
-                angles: s.poses[i].angles,
-                points: s.poses[i]
-                    .frames(self.robot, s.feet[i])
-                    .iter()
-                    .map(|f| f.position)
-                    .collect(),
+            .map(|i| {
+                let (base_rotation, angles, points) = self.unit_pose(i, &s.poses[i], s.feet[i]);
+                LegSample {
+                    unit: self.leg(i).unit,
+                    phase: s.phases[i],
+                    foot: s.feet[i],
+                    base_rotation,
+                    angles,
+                    points,
+                }
             })
             .collect();
         SubStep {
@@ -317,43 +383,113 @@ impl Ctx<'_> {
         }
     }
 
-    /// Where c should be while leg `swing` is up: the nominal point (c
-    /// moved with the body's straight path to the swing's middle), pushed
-    /// towards the support triangle's centre until its margin reaches the
-    /// design margin (or 0.8 of the centre's margin, when that is smaller).
-    fn com_target(&self, s: &State, swing: usize, nominal_body: V3) -> [f64; 2] {
+    /// How much reach leg `i` has left with the body at `body` and its
+    /// foot at `foot`, m: the chain's length (links 0…5) less the distance
+    /// from the foot to the wrist (frame 6) of a tip latched on its face.
+    fn reach_slack(&self, i: usize, body: V3, foot: V3) -> f64 {
+        let links = &self.robot.link_lengths;
+        let reach: f64 = links[..FRAMES - 2].iter().sum();
+        let face = self.leg(i).face;
+        let wrist = add(
+            add(body, face_offset(self.size, face)),
+            scale(FACE_NORMALS[face], links[FRAMES - 2]),
+        );
+        reach - dist(wrist, foot)
+    }
+
+    /// Where c should be while leg `swing` is up, on its way to `target`.
+    ///
+    /// The body keeps every leg [`REACH_SLACK`] inside its reach (the
+    /// stance legs at their feet, the swing leg at both ends of its swing):
+    /// a convex set of body positions, so the straight shifts between them
+    /// stay in reach too. Within it, c goes to the nominal point (c moved
+    /// with the body's straight path to the swing's middle) when that has
+    /// the design margin (or 0.8 of the triangle centre's margin, when that
+    /// is smaller); else to the reachable point nearest the nominal one
+    /// that has it; else to the reachable point of largest margin. c is
+    /// modelled as moving with the body by the riding share; the Newton
+    /// solve of each sub-step then puts the true c there.
+    fn com_target(
+        &self,
+        s: &State,
+        swing: usize,
+        target: V3,
+        nominal_body: V3,
+    ) -> Result<[f64; 2]> {
         let stance: Vec<[f64; 2]> = (0..s.feet.len())
             .filter(|&i| i != swing)
             .map(|i| [s.feet[i][0], s.feet[i][1]])
             .collect();
-        let nominal = [
-            nominal_body[0] + s.com[0] - s.body[0],
-            nominal_body[1] + s.com[1] - s.body[1],
-        ];
-        let centre = incentre(&stance);
         let want = self
             .settings
             .margin
-            .min(0.8 * support_margin(&stance, centre));
-        if support_margin(&stance, nominal) >= want {
-            return nominal;
-        }
-        let at = |u: f64| {
-            [
-                nominal[0] + u * (centre[0] - nominal[0]),
-                nominal[1] + u * (centre[1] - nominal[1]),
-            ]
+            .min(0.8 * support_margin(&stance, incentre(&stance)));
+        // c moves with the body by the riding share k; while the swing leg
+        // moves its foot by Δf, its mass m_leg moves c by about
+        // m_leg·Δf/(2m), which the body makes up by moving −m_leg·Δf/(2mk).
+        let k = self.riding_share();
+        let leg_share = self.leg_mass() / (self.box_mass + 4.0 * self.leg_mass());
+        let drift = [0, 1].map(|d| -0.5 * leg_share * (target[d] - s.feet[swing][d]) / k);
+        let com = |b: [f64; 2]| [0, 1].map(|d| s.com[d] + k * (b[d] - s.body[d]));
+        let slack = |b: [f64; 2]| {
+            let end = [b[0] + drift[0], b[1] + drift[1], nominal_body[2]];
+            let body = [b[0], b[1], nominal_body[2]];
+            (0..s.feet.len())
+                .map(|i| {
+                    self.reach_slack(i, body, s.feet[i])
+                        .min(self.reach_slack(i, end, s.feet[i]))
+                })
+                .fold(self.reach_slack(swing, end, target), f64::min)
         };
-        let (mut lo, mut hi) = (0.0, 1.0);
-        for _ in 0..40 {
-            let mid = 0.5 * (lo + hi);
-            if support_margin(&stance, at(mid)) >= want {
-                hi = mid;
-            } else {
-                lo = mid;
+        let margin = |b: [f64; 2]| support_margin(&stance, com(b));
+        let nominal = [nominal_body[0], nominal_body[1]];
+        if margin(nominal) >= want && slack(nominal) >= REACH_SLACK {
+            return Ok(com(nominal));
+        }
+        // A grid search over the body's horizontal position around the
+        // nominal one: (distance, -margin) ordered, reachable points only.
+        let n = (TARGET_SEARCH / TARGET_GRID).round() as i32;
+        let mut nearest: Option<(f64, [f64; 2])> = None;
+        let mut steadiest: Option<(f64, [f64; 2])> = None;
+        for i in -n..=n {
+            for j in -n..=n {
+                let b = [
+                    nominal[0] + f64::from(i) * TARGET_GRID,
+                    nominal[1] + f64::from(j) * TARGET_GRID,
+                ];
+                if slack(b) < REACH_SLACK {
+                    continue;
+                }
+                let m = margin(b);
+                let d = (b[0] - nominal[0]).hypot(b[1] - nominal[1]);
+                if m >= want && nearest.is_none_or(|(best, _)| d < best) {
+                    nearest = Some((d, b));
+                }
+                if steadiest.is_none_or(|(best, _)| m > best) {
+                    steadiest = Some((m, b));
+                }
             }
         }
-        at(hi)
+        match (nearest, steadiest) {
+            (Some((_, b)), _) => Ok(com(b)),
+            (None, Some((m, b))) if m > 0.0 => Ok(com(b)),
+            (_, best) => Err(Error::Plan(format!(
+                "gait refinement: while leg unit {} swings from ({:.3}, {:.3}) to ({:.3}, {:.3}), \
+                 no body position within {TARGET_SEARCH} m of ({:.3}, {:.3}) keeps every leg \
+                 {REACH_SLACK} m inside its reach with the centre of mass over the other three \
+                 feet{}",
+                self.leg(swing).unit,
+                s.feet[swing][0],
+                s.feet[swing][1],
+                target[0],
+                target[1],
+                nominal[0],
+                nominal[1],
+                best.map_or(String::from(" (none is in reach)"), |(m, _)| format!(
+                    " (best margin {m:.3} m)"
+                ))
+            ))),
+        }
     }
 
     /// The foot path of a swing from `a` to `b` at parameter s ∈ (0, 1]:
@@ -447,7 +583,7 @@ impl Walk<'_, '_> {
             ctx.knot_body(t + 1),
             clock.fraction(mid_time),
         );
-        let goal = ctx.com_target(s, i, nominal);
+        let goal = ctx.com_target(s, i, target, nominal)?;
         let start_com = [s.com[0], s.com[1]];
         for n in 1..=st.shift_substeps {
             let u = smoothstep(n as f64 / st.shift_substeps as f64);
@@ -636,6 +772,12 @@ fn walk(ctx: &Ctx, order: &[usize], factor: usize) -> Result<GaitSegment> {
         cycles: Vec::new(),
     };
     let mut s = ctx.knot_state(seg.first_knot);
+    if std::env::var_os("LIMMS_DEBUG_GAIT").is_some() {
+        eprintln!(
+            "gait: knot {} feet {:?} body {:?}",
+            seg.first_knot, s.feet, s.body
+        );
+    }
     w.out.push(ctx.sample(
         ctx.plan.steps[seg.first_knot].time,
         Some(seg.first_knot),
@@ -735,6 +877,34 @@ fn candidate_orders(ctx: &Ctx) -> Result<Vec<Vec<usize>>> {
     Ok(orders)
 }
 
+/// The motions with every leg of the segment read from its foot: a leg
+/// latched by its base gets its chain reversed ([`reverse_chain`]; the
+/// unit must be [`symmetric_unit`]), so that frame 0 is the foot.
+fn foot_first(robot: &Robot, motions: &[UnitMotion], segment: &Segment) -> Result<Vec<UnitMotion>> {
+    let mut out = motions.to_vec();
+    for leg in segment.legs.iter().filter(|l| l.latch == EndName::Base) {
+        if !symmetric_unit(robot) {
+            return Err(Error::Plan(format!(
+                "gait refinement: unit {} stands on box face {} by its base end, which needs a \
+                 unit that reads the same from both ends (mirrored link lengths and joint \
+                 kinds); this robot's are {:?} and {:?}",
+                leg.unit, leg.face, robot.link_lengths, robot.joint_axes
+            )));
+        }
+        let m = &mut out[leg.unit];
+        for (base, angles) in m.base.iter_mut().zip(m.angles.iter_mut()) {
+            let frames = forward_kinematics(robot, base, angles);
+            let (rotation, reversed) = reverse_chain(robot, &frames[FRAMES - 2].rotation, angles);
+            *base = Pose {
+                position: frames[FRAMES - 1].position,
+                rotation,
+            };
+            *angles = reversed;
+        }
+    }
+    Ok(out)
+}
+
 /// Refines one segment: the first candidate order that walks with the
 /// cycles the stride asks for, else with twice as many.
 pub(super) fn refine_segment(
@@ -744,6 +914,7 @@ pub(super) fn refine_segment(
     settings: &GaitSettings,
 ) -> Result<GaitSegment> {
     let b = &plan.scenario.boxes[segment.box_index];
+    let motions = &foot_first(&plan.scenario.robot, motions, segment)?;
     let ctx = Ctx {
         plan,
         robot: &plan.scenario.robot,

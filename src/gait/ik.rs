@@ -36,6 +36,9 @@ const REGULARISATION: f64 = 1e-2;
 /// the task-only stage that follows (which never goes below the floor)
 /// has room.
 const FLOOR_MARGIN: f64 = 0.02;
+/// In the task-only stage, frames lower than this above the floor are held
+/// there (m).
+const FLOOR_ACTIVE: f64 = 1e-3;
 /// Forward-difference step of the Jacobian.
 const STEP: f64 = 1e-7;
 /// The task is solved when tip position and direction errors are below this.
@@ -133,7 +136,7 @@ impl std::fmt::Display for IkFailure {
 }
 
 /// Residual rows of the task: tip position (3), then scaled direction (3).
-fn task_rows(task: &LegTask, frames: &[Frame], out: &mut Vec<f64>) {
+fn task_rows_of(task: &LegTask, frames: &[Frame], out: &mut Vec<f64>) {
     let tip = sub(frames[FRAMES - 1].position, task.anchor);
     let dir = sub(
         axis_of(&frames[FRAMES - 2].rotation, Axis::X),
@@ -153,7 +156,7 @@ fn all_rows(
 ) -> Vec<f64> {
     let frames = pose.frames(robot, task.foot);
     let mut r = Vec::with_capacity(6 + 7 + PARAMS);
-    task_rows(task, &frames, &mut r);
+    task_rows_of(task, &frames, &mut r);
     r.extend(
         frames[1..]
             .iter()
@@ -167,7 +170,7 @@ fn all_rows(
 
 fn task_only(robot: &Robot, task: &LegTask, pose: &LegPose) -> Vec<f64> {
     let mut r = Vec::with_capacity(6);
-    task_rows(task, &pose.frames(robot, task.foot), &mut r);
+    task_rows_of(task, &pose.frames(robot, task.foot), &mut r);
     r
 }
 
@@ -300,8 +303,29 @@ pub fn solve_leg(
         if sq(&rt).sqrt() < 1e-13 {
             break;
         }
-        let j = jacobian(&task_rows, &pose, &rt);
-        let m = rt.len();
+        // The frames at (or within FLOOR_ACTIVE of) the floor join the task
+        // as rows that hold them at floor + FLOOR_ACTIVE: the step then
+        // slides along the floor instead of stopping at it.
+        let active: Vec<usize> = pose.frames(robot, task.foot)[1..]
+            .iter()
+            .enumerate()
+            .filter(|(_, f)| f.position[2] < task.floor + FLOOR_ACTIVE)
+            .map(|(j, _)| j + 1)
+            .collect();
+        let rows = |p: &LegPose| {
+            let frames = p.frames(robot, task.foot);
+            let mut r = Vec::with_capacity(6 + active.len());
+            task_rows_of(task, &frames, &mut r);
+            r.extend(
+                active
+                    .iter()
+                    .map(|&j| frames[j].position[2] - task.floor - FLOOR_ACTIVE),
+            );
+            r
+        };
+        let r0 = rows(&pose);
+        let j = jacobian(&rows, &pose, &r0);
+        let m = r0.len();
         let jjt: Vec<Vec<f64>> = (0..m)
             .map(|a| {
                 (0..m)
@@ -312,7 +336,7 @@ pub fn solve_leg(
                     .collect()
             })
             .collect();
-        let Some(y) = solve_dense(jjt, rt.iter().map(|x| -x).collect()) else {
+        let Some(y) = solve_dense(jjt, r0.iter().map(|x| -x).collect()) else {
             break;
         };
         let delta: [f64; PARAMS] =

@@ -4,7 +4,9 @@
 //!
 //! A *segment* is a maximal run of ≥ 2 consecutive knots at which a box is
 //! in `quadruped_body` mode on the same four `leg` units, each latched to
-//! one of its side faces by its tip (its base end is the foot). Between two
+//! one of its side faces by one end (the other end is the foot). A leg
+//! latched by its base is computed with its chain read from the foot
+//! ([`reverse_chain`]) and written back in the unit's own convention. Between two
 //! consecutive knots t → t+1 of a segment every leg swings once per *cycle*,
 //! one at a time, in a cyclic crawl order; a step whose feet travel more
 //! than [`GaitSettings::stride`] is split into several cycles with
@@ -35,7 +37,7 @@
 //! positive inside (`check::gait::support_margin`).
 //!
 //! Each sub-step places every leg by inverse kinematics ([`ik`]) from the
-//! previous sub-step: the foot is frame 0, the tip latch stays on its box
+//! previous sub-step: the foot is the chain's first frame, the latch stays on its box
 //! face pointing into it, and the solution nearest (weighted) to the
 //! plan's joint angles interpolated between the knots is taken, so the
 //! gait ends each step in the plan's configuration. The body position of a
@@ -58,10 +60,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::check::v3::V3;
 use crate::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
-use crate::motion::rotation::M3;
-use crate::motion::Angles;
+use crate::model::{joint_is_twist, FRAMES};
+use crate::motion::rotation::{mul, M3};
+use crate::motion::{Angles, JOINTS};
 use crate::output::plan::Plan;
 use crate::output::write_atomic;
+use crate::scenario::Robot;
 use crate::{Error, Result};
 
 /// Version of the gait.json format.
@@ -190,13 +194,15 @@ pub struct LegSample {
     pub unit: usize,
     /// Stance, lift, swing or land.
     pub phase: FootPhase,
-    /// p_f: the foot (frame 0 origin), m.
+    /// p_f: the foot (the origin of frame 0, or of frame 7 for a leg
+    /// latched by its base), m.
     pub foot: V3,
-    /// R₀: orientation of frame 0 (rows).
+    /// R₀: orientation of the unit's frame 0 (rows).
     pub base_rotation: M3,
     /// θ₁…θ₆, rad (unwrapped; the latch gauge of `motion::unit_motion`).
     pub angles: Angles,
-    /// The 8 frame origins, forward kinematics of (p_f, R₀, θ), m.
+    /// The unit's 8 frame origins, base to tip: forward kinematics of
+    /// (`points[0]`, R₀, θ), m.
     pub points: Vec<V3>,
 }
 
@@ -223,7 +229,8 @@ pub struct SubStep {
     pub legs: Vec<LegSample>,
 }
 
-/// A leg of a segment: a unit latched by its tip to a box face.
+/// A leg of a segment: a unit latched by one end to a box face; its other
+/// end is the foot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GaitLeg {
@@ -231,6 +238,55 @@ pub struct GaitLeg {
     pub unit: usize,
     /// Box face s (0…3 = +x, −x, +y, −y).
     pub face: usize,
+    /// The end latched to the face (default `tip`: the base is the foot).
+    #[serde(default = "tip")]
+    pub latch: EndName,
+}
+
+fn tip() -> EndName {
+    EndName::Tip
+}
+
+impl GaitLeg {
+    /// Index of the foot among the unit's 8 frames: 0 when the tip is
+    /// latched, 7 when the base is.
+    pub fn foot_frame(&self) -> usize {
+        match self.latch {
+            EndName::Tip => 0,
+            EndName::Base => FRAMES - 1,
+        }
+    }
+}
+
+/// F = Rot(z, π): the frame of a link seen from its other end (x and y
+/// flipped, z kept).
+const FLIP: M3 = [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]];
+
+/// Whether the unit reads the same from either end (link lengths and
+/// joint kinds mirror), so that a chain can be reversed
+/// ([`reverse_chain`]).
+pub fn symmetric_unit(robot: &Robot) -> bool {
+    let n = robot.link_lengths.len();
+    (0..n).all(|j| robot.link_lengths[j] == robot.link_lengths[n - 1 - j])
+        && (1..=JOINTS).all(|k| joint_is_twist(robot, k) == joint_is_twist(robot, FRAMES - 1 - k))
+}
+
+/// A symmetric unit's chain read from its other end: for frame 0 at
+/// `base` with angles θ (rotation of frame 6 `last`), the reversed chain
+/// has frame 0 at the old frame 7 with R′₀ = R₆·F and
+/// θ′_k = ±θ_{7−k} (− for a bend, + for a twist joint), so that
+/// p′_j = p_{7−j}. The map is its own inverse. The robot must be
+/// [`symmetric_unit`].
+pub fn reverse_chain(robot: &Robot, last: &M3, angles: &Angles) -> (M3, Angles) {
+    let reversed = std::array::from_fn(|i| {
+        let m = JOINTS - i;
+        if joint_is_twist(robot, m) {
+            angles[m - 1]
+        } else {
+            -angles[m - 1]
+        }
+    });
+    (mul(last, &FLIP), reversed)
 }
 
 /// One refined quadruped segment.
@@ -303,7 +359,7 @@ pub struct Segment {
     pub legs: Vec<GaitLeg>,
 }
 
-/// The four legs under box `b` at knot `t` (tip-latched, sorted by unit),
+/// The four legs under box `b` at knot `t` (latched by one end, sorted by unit),
 /// or `None` when the box is not a quadruped body on four such legs.
 fn legs_at(plan: &Plan, b: usize, t: usize) -> Option<Vec<GaitLeg>> {
     let step = plan.steps.get(t)?;
@@ -322,13 +378,18 @@ fn legs_at(plan: &Plan, b: usize, t: usize) -> Option<Vec<GaitLeg>> {
                 if box_index != b {
                     continue;
                 }
-                let plain = u.mode == UnitMode::Leg
-                    && c.end == EndName::Tip
-                    && u.connection(EndName::Base).is_none();
-                if !plain {
+                let foot = match c.end {
+                    EndName::Tip => EndName::Base,
+                    EndName::Base => EndName::Tip,
+                };
+                if u.mode != UnitMode::Leg || u.connection(foot).is_some() {
                     return None;
                 }
-                legs.push(GaitLeg { unit: l, face });
+                legs.push(GaitLeg {
+                    unit: l,
+                    face,
+                    latch: c.end,
+                });
             }
         }
     }
@@ -410,7 +471,7 @@ fn no_segment_error(plan: &Plan) -> Error {
     Error::Plan(format!(
         "no quadruped segment to refine in plan `{}`: gait refinement needs two or more \
          consecutive knots at which a box is in `quadruped_body` mode on the same four `leg` \
-         units, each latched to a side face by its tip (its base is the foot); {}",
+         units, each latched to a side face by one end (the other is the foot); {}",
         plan.scenario.name,
         if boxes.is_empty() {
             "the plan has no box".to_string()
@@ -556,4 +617,55 @@ pub fn describe(gait: &Gait) -> String {
         m.substeps, m.swings, m.min_margin, m.max_joint_speed, m.joint_speed_limit, m.seconds
     ));
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::check::v3::dist;
+    use crate::motion::rotation::{about, Axis};
+    use crate::motion::{forward_kinematics, Pose};
+
+    #[test]
+    fn a_reversed_chain_has_the_same_points_read_from_the_other_end() {
+        let robot = Robot::default();
+        assert!(symmetric_unit(&robot));
+        let base = Pose {
+            position: [0.3, -0.2, 0.1],
+            rotation: mul(&about(Axis::Z, 0.7), &about(Axis::X, -0.4)),
+        };
+        let angles = [0.3, -1.1, 0.8, 0.5, -0.6, 2.9];
+        let frames = forward_kinematics(&robot, &base, &angles);
+        let (rotation, reversed) = reverse_chain(&robot, &frames[FRAMES - 2].rotation, &angles);
+        let back = forward_kinematics(
+            &robot,
+            &Pose {
+                position: frames[FRAMES - 1].position,
+                rotation,
+            },
+            &reversed,
+        );
+        for j in 0..FRAMES {
+            assert!(dist(back[j].position, frames[FRAMES - 1 - j].position) < 1e-12);
+        }
+        // R′_j = R_{6−j}·F for the links.
+        for j in 0..FRAMES - 1 {
+            let want = mul(&frames[FRAMES - 2 - j].rotation, &FLIP);
+            for r in 0..3 {
+                assert!(dist(back[j].rotation[r], want[r]) < 1e-12);
+            }
+        }
+        // Its own inverse.
+        let (r0, again) = reverse_chain(&robot, &back[FRAMES - 2].rotation, &reversed);
+        assert!(angles
+            .iter()
+            .zip(&again)
+            .all(|(a, b)| (a - b).abs() < 1e-15));
+        for r in 0..3 {
+            assert!(dist(r0[r], base.rotation[r]) < 1e-12);
+        }
+        let mut lopsided = robot.clone();
+        lopsided.link_lengths[0] = 0.06;
+        assert!(!symmetric_unit(&lopsided));
+    }
 }

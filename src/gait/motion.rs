@@ -28,7 +28,7 @@ pub fn require_readable(plan: &Plan, gait: &Gait, origin: &str) -> Result<()> {
 
 /// Every unit's [`UnitMotion`] (`motion::plan_motions`), with each leg's
 /// knots of every segment replaced by the segment's sub-steps (base frame at
-/// the foot, the gait's angles). The gait must be readable
+/// the gait's point 0, the gait's angles). The gait must be readable
 /// ([`require_readable`]).
 pub fn motions_with_gait(plan: &Plan, gait: &Gait) -> Result<Vec<UnitMotion>> {
     require_readable(plan, gait, "gait")?;
@@ -49,7 +49,7 @@ pub fn motions_with_gait(plan: &Plan, gait: &Gait) -> Result<Vec<UnitMotion>> {
             m.base.splice(
                 from..to,
                 subs.iter().map(|s| Pose {
-                    position: s.legs[n].foot,
+                    position: s.legs[n].points[0],
                     rotation: s.legs[n].base_rotation,
                 }),
             );

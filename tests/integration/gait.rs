@@ -4,8 +4,10 @@
 //! feet clear the floor, and the centre of mass stays over the support
 //! polygon; a tampered gait is rejected.
 //!
-//! The plan is `tests/fixtures/quadruped-walk.plan.json` (a real
-//! `limms plan quadruped-walk`) with its quadruped knots 6–8 replaced by a
+//! Most tests use `tests/fixtures/quadruped-toss.plan.json` (a real
+//! `limms plan quadruped-walk` from before the scenario bounded the box's
+//! speed: it carries the box on legs at knots 6–8 and drops it into the
+//! goal) with its quadruped knots 6–8 replaced by a
 //! regular stance (feet 0.4 m out from their faces, the box 0.2 m on per
 //! knot at 0.3 m), the legs placed by the gait's own inverse kinematics,
 //! so the test walks a known-good geometry in seconds.
@@ -24,7 +26,7 @@ use super::common::{limms, temp_dir};
 
 const QUADRUPED_FIXTURE: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/tests/fixtures/quadruped-walk.plan.json"
+    "/tests/fixtures/quadruped-toss.plan.json"
 );
 
 fn fixture() -> Plan {
@@ -247,4 +249,41 @@ fn a_plan_without_a_quadruped_segment_is_a_clear_error() {
     let (code, _, err) = limms(&["refine-gait", path.to_str().unwrap()]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("no quadruped segment"), "{err}");
+}
+
+/// The real coarse plan of `limms plan quadruped-walk`
+/// (`tests/fixtures/quadruped-walk.plan.json`: four legs at knots 4–8, two
+/// of them latched by their base end) refines into a crawl that passes the
+/// gait check.
+#[test]
+fn the_real_quadruped_walk_plan_refines_into_a_checked_crawl() {
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/quadruped-walk.plan.json");
+    let plan = limms::output::read_plan(&path).expect("the fixture reads");
+    let gait = refine_gait(&plan, &GaitSettings::default()).expect("the plan refines");
+    assert_eq!(gait.segments.len(), 1);
+    let seg = &gait.segments[0];
+    assert_eq!((seg.first_knot, seg.last_knot), (4, 8));
+    assert!(
+        seg.legs
+            .iter()
+            .any(|l| l.latch == limms::formulation::EndName::Base),
+        "a leg stands on its tip: {:?}",
+        seg.legs
+    );
+    // One foot at most in the air, and every leg swings.
+    for s in &seg.substeps {
+        let up = s
+            .legs
+            .iter()
+            .filter(|l| l.phase != FootPhase::Stance)
+            .count();
+        assert!(up <= 1, "t = {}: {up} feet up", s.time);
+    }
+    for leg in &seg.legs {
+        assert!(seg.substeps.iter().any(|s| s.swing_unit == Some(leg.unit)));
+    }
+    assert!(gait.summary.min_margin >= 0.0);
+    let report = check_gait(&plan, &gait, 1e-6);
+    assert!(report.passed, "{report:?}");
 }
