@@ -3,7 +3,7 @@
 
 use rayon::prelude::*;
 
-use super::ik::{solve_leg, IkFailure, LegPose, LegTask};
+use super::ik::{solve_leg, wrist_distance, IkFailure, LegPose, LegTask};
 use super::{
     reverse_chain, symmetric_unit, FootPhase, GaitLeg, GaitSegment, GaitSettings, LegSample,
     Segment, SubStep, SubStepKind,
@@ -167,16 +167,18 @@ impl Ctx<'_> {
                     parts *= 2;
                 }
                 // Last, the plan's own configurations as starts: the
-                // interpolated one, then the two knots'.
-                for start in [
-                    self.reference(t, i, time),
-                    self.knot_pose(t, i),
-                    self.knot_pose(t + 1, i),
-                ] {
+                // interpolated one, then the two knots' (built only when
+                // needed: this is every leg at every sub-step).
+                let starts: [&dyn Fn() -> LegPose; 3] = [
+                    &|| self.reference(t, i, time),
+                    &|| self.knot_pose(t, i),
+                    &|| self.knot_pose(t + 1, i),
+                ];
+                for start in starts {
                     if !matches!(result, Err(IkFailure::NotConverged(_))) {
                         break;
                     }
-                    result = solve(body, feet[i], &start);
+                    result = solve(body, feet[i], &start());
                 }
                 result.map_err(|e| {
                     Error::Plan(format!(
@@ -384,17 +386,11 @@ impl Ctx<'_> {
     }
 
     /// How much reach leg `i` has left with the body at `body` and its
-    /// foot at `foot`, m: the chain's length (links 0…5) less the distance
-    /// from the foot to the wrist (frame 6) of a tip latched on its face.
+    /// foot at `foot`, m ([`wrist_distance`]: the span of links 0…5 less
+    /// the distance it must bridge).
     fn reach_slack(&self, i: usize, body: V3, foot: V3) -> f64 {
-        let links = &self.robot.link_lengths;
-        let reach: f64 = links[..FRAMES - 2].iter().sum();
-        let face = self.leg(i).face;
-        let wrist = add(
-            add(body, face_offset(self.size, face)),
-            scale(FACE_NORMALS[face], links[FRAMES - 2]),
-        );
-        reach - dist(wrist, foot)
+        let (distance, reach) = wrist_distance(self.robot, &self.task(i, body, foot));
+        reach - distance
     }
 
     /// Where c should be while leg `swing` is up, on its way to `target`.
@@ -447,7 +443,8 @@ impl Ctx<'_> {
             return Ok(com(nominal));
         }
         // A grid search over the body's horizontal position around the
-        // nominal one: (distance, -margin) ordered, reachable points only.
+        // nominal one, reachable points only: the nearest with the wanted
+        // margin, and the one of largest margin.
         let n = (TARGET_SEARCH / TARGET_GRID).round() as i32;
         let mut nearest: Option<(f64, [f64; 2])> = None;
         let mut steadiest: Option<(f64, [f64; 2])> = None;

@@ -235,6 +235,15 @@ pub fn task_error(robot: &Robot, task: &LegTask, pose: &LegPose) -> f64 {
     dist(frames[FRAMES - 1].position, task.anchor).max(norm(dir))
 }
 
+/// (distance from the foot to the wrist, frame 6, of a latch on the task's
+/// anchor; the length of links 0…5 that must span it), m.
+pub fn wrist_distance(robot: &Robot, task: &LegTask) -> (f64, f64) {
+    let last = robot.link_lengths[FRAMES - 2];
+    let reach: f64 = robot.link_lengths[..FRAMES - 2].iter().sum();
+    let wrist = add(task.anchor, scale(task.direction, -last));
+    (dist(wrist, task.foot), reach)
+}
+
 /// Places a leg for `task`, starting from `start` and preferring `reference`
 /// (see the module doc).
 pub fn solve_leg(
@@ -243,10 +252,7 @@ pub fn solve_leg(
     start: &LegPose,
     reference: &LegPose,
 ) -> Result<LegPose, IkFailure> {
-    let last = robot.link_lengths[FRAMES - 2];
-    let reach: f64 = robot.link_lengths[..FRAMES - 2].iter().sum();
-    let wrist = add(task.anchor, scale(task.direction, -last));
-    let distance = dist(wrist, task.foot);
+    let (distance, reach) = wrist_distance(robot, task);
     if distance > reach {
         return Err(IkFailure::OutOfReach { distance, reach });
     }
