@@ -125,15 +125,23 @@ enum Command {
         out: Option<PathBuf>,
     },
     /// Export a plan: joint trajectories (--rate: DIR/unit<l>.csv per unit and
-    /// DIR/trajectory.json), the unit and its boxes as URDF (--urdf), a
+    /// DIR/trajectory.json, retimed to the joint speed limit unless
+    /// --plan-time), the unit and its boxes as URDF (--urdf), a
     /// MuJoCo scene with one keyframe per knot and the latch schedule (--mjcf).
     #[command(group(clap::ArgGroup::new("format").required(true).multiple(true).args(["rate", "urdf", "mjcf"])))]
     Export {
         /// plan.json to export.
         plan: PathBuf,
-        /// Sample rate of the joint trajectories, Hz (> 0, ≤ 10000).
+        /// Sample rate of the joint trajectories, Hz (> 0, ≤ 10000). The
+        /// trajectories are retimed to the joint speed limit: intervals too
+        /// fast for it are stretched, except those with a box in flight or
+        /// about to be released, which keep their planned duration.
         #[arg(long, allow_negative_numbers = true)]
         rate: Option<f64>,
+        /// Keep the plan's own clock instead of retiming the trajectories
+        /// (a plan that is too fast stays too fast; the report says so).
+        #[arg(long, requires = "rate")]
+        plan_time: bool,
         /// Output directory of the trajectories (default: the plan's directory).
         #[arg(long, requires = "rate")]
         out: Option<PathBuf>,
@@ -392,10 +400,18 @@ fn main() -> ExitCode {
         Command::Export {
             plan,
             rate,
+            plan_time,
             out,
             urdf,
             mjcf,
-        } => run_export(&plan, rate, out, urdf.as_deref(), mjcf.as_deref()),
+        } => {
+            let timing = if plan_time {
+                limms::motion::Timing::Plan
+            } else {
+                limms::motion::Timing::Retimed
+            };
+            run_export(&plan, rate, timing, out, urdf.as_deref(), mjcf.as_deref())
+        }
         Command::ExportMip { scenario, file } => {
             let s = match Scenario::load(&scenario) {
                 Ok(s) => s,
@@ -893,6 +909,7 @@ fn run_render(path: &Path, out: Option<PathBuf>) -> ExitCode {
 fn run_export(
     path: &Path,
     rate: Option<f64>,
+    timing: limms::motion::Timing,
     out: Option<PathBuf>,
     urdf: Option<&Path>,
     mjcf: Option<&Path>,
@@ -900,6 +917,7 @@ fn run_export(
     let dir = out.unwrap_or_else(|| plan_dir(path));
     let request = limms::export::ExportRequest {
         trajectory: rate.map(|r| (r, dir.as_path())),
+        timing,
         urdf,
         mjcf,
     };

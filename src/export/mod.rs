@@ -21,7 +21,7 @@ use std::path::{Path, PathBuf};
 use crate::check::v3::V3;
 use crate::motion::joint_angles::joint_axis;
 use crate::motion::rotation::{axis_of, IDENTITY};
-use crate::motion::{write_trajectory, Trajectory};
+use crate::motion::{plan_motions, write_trajectory, Timing, Trajectory};
 use crate::output::plan::Plan;
 use crate::output::write_atomic;
 use crate::scenario::Robot;
@@ -33,6 +33,9 @@ pub struct ExportRequest<'a> {
     /// Joint trajectories: sample rate (Hz) and output directory
     /// (`motion::trajectory`).
     pub trajectory: Option<(f64, &'a Path)>,
+    /// The clock of the joint trajectories: retimed to the joint speed
+    /// limit (the default) or the plan's (`motion::retiming`).
+    pub timing: Timing,
     /// Directory of the URDF files ([`urdf::write_urdf`]).
     pub urdf: Option<&'a Path>,
     /// File of the MuJoCo scene ([`mjcf::scene`]).
@@ -59,8 +62,8 @@ pub fn export(plan: &Plan, request: &ExportRequest) -> Result<Exported> {
 }
 
 /// [`export`], with the joint trajectories following a refined gait where
-/// one is given (`gait::motion::gait_trajectory`; the gait must belong to
-/// the plan).
+/// one is given (`gait::motion::motions_with_gait`; the gait must belong to
+/// the plan), on the request's clock.
 pub fn export_with_gait(
     plan: &Plan,
     gait: Option<&crate::gait::Gait>,
@@ -68,9 +71,12 @@ pub fn export_with_gait(
 ) -> Result<Exported> {
     let trajectory = request
         .trajectory
-        .map(|(rate, _)| match gait {
-            Some(g) => crate::gait::motion::gait_trajectory(plan, g, rate),
-            None => Trajectory::from_plan(plan, rate),
+        .map(|(rate, _)| {
+            let motions = match gait {
+                Some(g) => crate::gait::motion::motions_with_gait(plan, g)?,
+                None => plan_motions(plan)?,
+            };
+            Trajectory::from_motions_with_timing(plan, &motions, rate, request.timing)
         })
         .transpose()?;
     let scene = request.mjcf.map(|_| mjcf::scene(plan)).transpose()?;

@@ -7,12 +7,15 @@
 //! - [`limits`]: joint speeds between knots and static joint torques.
 //! - [`trajectory`]: the plan sampled at a rate with smooth (cubic Hermite)
 //!   interpolation, latch events, CSV / JSON writers.
+//! - [`retiming`]: the shared clock that stretches the intervals too fast
+//!   for the joint speed limit (except where a box flies or is released).
 //!
 //! The checker reports the limits in its `executability` section
 //! (`check::executability`); they do not decide whether a plan passes.
 
 pub mod joint_angles;
 pub mod limits;
+pub mod retiming;
 pub mod rotation;
 pub mod trajectory;
 
@@ -21,4 +24,5 @@ pub use joint_angles::{
     UnitMotion, JOINTS,
 };
 pub use limits::{joint_speeds, joint_torques, supports, Support, SupportKind};
+pub use retiming::{Clock, Timing};
 pub use trajectory::{write_trajectory, Trajectory};

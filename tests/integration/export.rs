@@ -3,6 +3,10 @@
 //! transforms, against the plan's frames; the MJCF's structure (keyframes,
 //! bodies, latch schedule, escaped names); bad input. Runs on the committed
 //! fixture plan (no planning). The MuJoCo replay is tests/integration/mujoco.rs.
+//! `limms export --rate`: retiming to the joint speed limit (the default)
+//! against `--plan-time`, on the quadruped-walk fixture (no box in flight:
+//! every interval stretchable) and the throwing fixture (a throw: kept
+//! intervals).
 
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -360,5 +364,269 @@ fn export_rejects_bad_input() {
         "s.xml",
     ] {
         assert!(dir.join(f).exists(), "{f} missing: {out}");
+    }
+}
+
+/// The committed quadruped-walk plan (no box is ever free).
+const WALK_FIXTURE: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/fixtures/quadruped-walk.plan.json"
+);
+
+fn read_json(path: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn json_numbers(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+#[test]
+fn retimed_export_respects_the_joint_speed_limit() {
+    let dir = temp_dir("export-retimed");
+    let out = |name: &str| dir.join(name).to_str().unwrap().to_string();
+    // On the plan's clock the walk is too fast for the 2 rad/s limit.
+    let (code, stdout, err) = limms(&[
+        "export",
+        WALK_FIXTURE,
+        "--rate",
+        "200",
+        "--plan-time",
+        "--out",
+        &out("plan"),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        stdout.contains("on the plan's clock (--plan-time), not retimed: 9.000 s"),
+        "{stdout}"
+    );
+    assert!(stdout.contains("EXCEEDS the joint speed limit"), "{stdout}");
+    let plan_json = read_json(&dir.join("plan/trajectory.json"));
+    assert_eq!(plan_json["retimed"], false);
+    assert_eq!(plan_json["retiming"], serde_json::Value::Null);
+
+    let (code, stdout, err) = limms(&[
+        "export",
+        WALK_FIXTURE,
+        "--rate",
+        "200",
+        "--out",
+        &out("retimed"),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        stdout.contains("retimed to the 2 rad/s limit: "),
+        "{stdout}"
+    );
+    assert!(stdout.contains("instead of 9.000 s"), "{stdout}");
+    assert!(
+        stdout.ends_with("every joint is within the speed limit\n"),
+        "{stdout}"
+    );
+    let json = read_json(&dir.join("retimed/trajectory.json"));
+    assert_eq!(
+        json["version"],
+        limms::motion::trajectory::TRAJECTORY_VERSION
+    );
+    assert_eq!(json["retimed"], true);
+    let (duration, plan_duration) = (
+        json["duration"].as_f64().unwrap(),
+        json["plan_duration"].as_f64().unwrap(),
+    );
+    assert_eq!(plan_duration, 9.0);
+    assert!(duration > plan_duration, "{duration}");
+    let retiming = &json["retiming"];
+    assert_eq!(retiming["converged"], true);
+    assert_eq!(retiming["kept"], 0);
+    assert!(retiming["stretched"].as_u64().unwrap() > 0, "{retiming}");
+    // The knots' trajectory times increase, from the first knot's time to
+    // the retimed duration, and no interval is shorter than planned.
+    let knots = json_numbers(&json["knot_times"]);
+    let plan_knots = json_numbers(&plan_json["knot_times"]);
+    assert_eq!(knots[0], plan_knots[0]);
+    assert!((knots.last().unwrap() - knots[0] - duration).abs() < 1e-12);
+    for (k, p) in knots.windows(2).zip(plan_knots.windows(2)) {
+        assert!(k[1] - k[0] >= (p[1] - p[0]) * (1.0 - 1e-12), "{k:?} {p:?}");
+    }
+    let limit = json["joint_speed_limit"].as_f64().unwrap();
+    for unit in json["units"].as_array().unwrap() {
+        let samples = unit["samples"].as_array().unwrap();
+        assert_eq!(
+            samples.len(),
+            limms::motion::trajectory::sample_times(duration, 200.0).len()
+        );
+        let time = |s: &serde_json::Value| s["time"].as_f64().unwrap();
+        let plan_time = |s: &serde_json::Value| s["plan_time"].as_f64().unwrap();
+        assert_eq!(plan_time(&samples[0]), 0.0);
+        assert!((plan_time(samples.last().unwrap()) - plan_duration).abs() < 1e-9);
+        for s in samples {
+            for v in json_numbers(&s["velocities"]) {
+                assert!(v.abs() <= limit, "unit {}: {v} at {s}", unit["unit"]);
+            }
+        }
+        // Mean value theorem: a secant of the samples is no faster than the
+        // curve between them.
+        for w in samples.windows(2) {
+            assert!(time(&w[1]) > time(&w[0]) && plan_time(&w[1]) > plan_time(&w[0]));
+            let (a, b) = (json_numbers(&w[0]["angles"]), json_numbers(&w[1]["angles"]));
+            for k in 0..6 {
+                let fd = (b[k] - a[k]).abs() / (time(&w[1]) - time(&w[0]));
+                assert!(
+                    fd <= limit * (1.0 + 1e-9),
+                    "joint {}: {fd} at {}",
+                    k + 1,
+                    w[0]
+                );
+            }
+        }
+        // The latch events sit at their knots' trajectory times.
+        for e in unit["latch_events"].as_array().unwrap() {
+            let knot = e["knot"].as_u64().unwrap() as usize;
+            assert_eq!(e["time"].as_f64().unwrap(), knots[knot], "{e}");
+        }
+        for j in unit["joint_speeds"].as_array().unwrap() {
+            assert_eq!(j["within_limit"], true, "{j}");
+        }
+    }
+    // The CSV's last column is the plan time, the first the trajectory time.
+    let csv = std::fs::read_to_string(dir.join("retimed/unit0.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(header.len(), 21);
+    assert_eq!(
+        (header[0], header[19], header[20]),
+        ("time", "base_qz", "plan_time")
+    );
+    let samples = json["units"][0]["samples"].as_array().unwrap();
+    for (line, s) in csv.lines().skip(1).zip(samples) {
+        let row: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        assert!((row[0] - s["time"].as_f64().unwrap()).abs() < 1e-9);
+        assert!((row[20] - s["plan_time"].as_f64().unwrap()).abs() < 1e-9);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Retiming changes the clock, not the path: at every knot's mapped time
+/// the retimed curves have the plan-clock curves' values at the knot.
+#[test]
+fn retimed_curves_pass_through_the_plan_knots() {
+    use limms::motion::{Timing, Trajectory};
+    for path in [WALK_FIXTURE, FIXTURE] {
+        let plan = limms::output::read_plan(Path::new(path)).unwrap();
+        let on_plan = Trajectory::from_plan_with_timing(&plan, 50.0, Timing::Plan).unwrap();
+        let retimed = Trajectory::from_plan_with_timing(&plan, 50.0, Timing::Retimed).unwrap();
+        assert!(retimed.retimed && !on_plan.retimed);
+        assert!(retimed.duration >= on_plan.duration);
+        let motions = limms::motion::plan_motions(&plan).unwrap();
+        for (l, m) in motions.iter().enumerate() {
+            for (i, step) in plan.steps.iter().enumerate() {
+                let tau = retimed.knot_times[i];
+                assert_eq!(on_plan.knot_times[i], step.time);
+                assert!((retimed.clock.plan_time_at(tau) - step.time).abs() < 1e-9);
+                let a = retimed.sample_at(l, tau).unwrap();
+                let b = on_plan.sample_at(l, step.time).unwrap();
+                for k in 0..6 {
+                    assert!((a.angles[k] - b.angles[k]).abs() < 1e-9, "{path} knot {i}");
+                    assert!(
+                        (a.angles[k] - m.angles[i][k]).abs() < 1e-9,
+                        "{path} knot {i}"
+                    );
+                }
+                for c in 0..3 {
+                    assert!((a.base_position[c] - b.base_position[c]).abs() < 1e-9);
+                }
+                assert!((a.plan_time - step.time).abs() < 1e-9);
+            }
+        }
+    }
+}
+
+/// The throw of the throwing fixture: a box is free at knots 5–8 and 12,
+/// so the intervals 3–9 and 10–13 keep their planned durations (release
+/// and flight); the report names them and says the trajectory exceeds the
+/// limit because of them.
+#[test]
+fn retiming_keeps_the_intervals_of_a_throw() {
+    use limms::formulation::BoxMode;
+    use limms::motion::retiming::{keep_rule, KeepReason};
+    use limms::motion::{Timing, Trajectory};
+    let plan = fixture();
+    let free: Vec<usize> = (0..plan.steps.len())
+        .filter(|&t| plan.steps[t].boxes[0].mode == BoxMode::Free)
+        .collect();
+    assert_eq!(free, [5, 6, 7, 8, 12], "the fixture's flights");
+    let traj = Trajectory::from_plan_with_timing(&plan, 50.0, Timing::Retimed).unwrap();
+    let retiming = traj.retiming.as_ref().unwrap();
+    let kept: Vec<(usize, KeepReason)> = retiming
+        .kept_intervals
+        .iter()
+        .map(|k| (k.first_knot, k.rule.reason))
+        .collect();
+    use KeepReason::{Flight, Release};
+    assert_eq!(
+        kept,
+        [
+            (3, Release),
+            (4, Flight),
+            (5, Flight),
+            (6, Flight),
+            (7, Flight),
+            (8, Flight),
+            (10, Release),
+            (11, Flight),
+            (12, Flight),
+        ]
+    );
+    for t in 0..plan.steps.len() - 1 {
+        let planned = plan.steps[t + 1].time - plan.steps[t].time;
+        let retimed = traj.knot_times[t + 1] - traj.knot_times[t];
+        if keep_rule(&plan, t).is_some() {
+            assert!((retimed - planned).abs() < 1e-12, "interval {t}: {retimed}");
+        } else {
+            assert!(
+                retimed >= planned * (1.0 - 1e-12),
+                "interval {t}: {retimed}"
+            );
+        }
+    }
+    // The stretchable intervals are within the limit; the throw is not.
+    assert_eq!(retiming.intervals, 13);
+    assert!(
+        retiming.stretched > 0 && retiming.stretched <= 13 - 9,
+        "{retiming:?}"
+    );
+    assert!(retiming.converged);
+    let limit = plan.scenario.robot.joint_speed;
+    let knot_of = |time: f64| traj.knot_times.partition_point(|&k| k <= time) - 1;
+    for s in &traj.units[0].samples {
+        let t = knot_of(s.time).min(plan.steps.len() - 2);
+        if keep_rule(&plan, t).is_none() {
+            for v in s.velocities {
+                assert!(v.abs() <= limit, "{v} at {} (interval {t})", s.time);
+            }
+        }
+    }
+    assert!(!traj.kept_over_limit().is_empty());
+    assert!(!traj.within_speed_limit());
+    let report = traj.speed_report();
+    assert!(
+        report
+            .contains("9 kept: knots 3–4, box 0 about to be released; knots 4–9, box 0 in flight"),
+        "{report}"
+    );
+    assert!(
+        report.contains("kept interval knots 4–5 (box 0 in flight): unit 0 joint"),
+        "{report}"
+    );
+    assert!(
+        report.ends_with("9 kept interval(s) (a box in flight or about to be released keeps its planned timing) are over it"),
+        "{report}"
+    );
+    // Latch events keep their knot and move to its trajectory time.
+    for e in &traj.units[0].latch_events {
+        assert_eq!(e.time, traj.knot_times[e.knot]);
     }
 }

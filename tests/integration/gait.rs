@@ -227,7 +227,7 @@ fn refine_gait_cli_writes_the_gait_and_export_uses_it() {
         out.contains("plan FAILS") && out.contains("gait passes"),
         "{out}"
     );
-    let (code, out, err) = limms(&["export", p, "--rate", "100"]);
+    let (code, out, err) = limms(&["export", p, "--rate", "100", "--plan-time"]);
     assert_eq!(code, 0, "{out}\n{err}");
     assert!(out.contains("gait.json"), "{out}");
     let csv = std::fs::read_to_string(dir.join("unit0.csv")).unwrap();

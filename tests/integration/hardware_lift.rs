@@ -104,8 +104,20 @@ fn the_unit_mounts_by_its_base_then_latches_the_wall_and_lifts_the_box() {
     let units = json["units"].as_array().unwrap();
     assert_eq!(units.len(), 1);
     let samples = units[0]["samples"].as_array().unwrap();
+    // Retimed to the joint speed limit (no box flies here: every interval
+    // may stretch), from the plan's duration.
     let duration: f64 = s.step_durations().iter().sum();
-    assert_eq!(samples.len(), (duration * 100.0).round() as usize + 1);
+    assert!((json["plan_duration"].as_f64().unwrap() - duration).abs() < 1e-9);
+    let retimed = json["duration"].as_f64().unwrap();
+    assert!(retimed >= duration, "{retimed} s");
+    assert_eq!(
+        samples.len(),
+        limms::motion::trajectory::sample_times(retimed, 100.0).len()
+    );
+    assert!(
+        stdout.contains("every joint is within the speed limit"),
+        "{stdout}"
+    );
     for sample in [&samples[0], samples.last().unwrap()] {
         for v in sample["velocities"].as_array().unwrap() {
             assert!(v.as_f64().unwrap().abs() < 1e-12, "{sample}");

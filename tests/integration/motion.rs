@@ -552,6 +552,7 @@ fn export_command_writes_csv_and_json() {
         FIXTURE,
         "--rate",
         "50",
+        "--plan-time",
         "--out",
         dir.to_str().unwrap(),
     ]);
@@ -569,17 +570,26 @@ fn export_command_writes_csv_and_json() {
     assert_eq!(lines[0], CSV_HEADER);
     assert_eq!(lines.len(), 1 + 151, "3 s at 50 Hz: 151 rows");
     let cols = CSV_HEADER.split(',').count();
-    assert_eq!(cols, 20);
+    assert_eq!(cols, 21);
+    assert!(CSV_HEADER.ends_with(",plan_time"));
     for l in &lines[1..] {
         let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
         assert_eq!(v.len(), cols);
         assert!(v.iter().all(|x| x.is_finite()));
+        // On the plan's clock the plan time is the time.
+        assert_eq!(v[20], v[0], "{l}");
     }
     assert!(lines[2].starts_with("0.020000000,"), "{}", lines[2]);
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("trajectory.json")).unwrap())
             .unwrap();
-    assert_eq!(json["version"], 1);
+    assert_eq!(
+        json["version"],
+        limms::motion::trajectory::TRAJECTORY_VERSION
+    );
+    assert_eq!(json["retimed"], false);
+    assert!((json["duration"].as_f64().unwrap() - 3.0).abs() < 1e-9);
+    assert_eq!(json["plan_duration"], json["duration"]);
     assert_eq!(json["rate"], 50.0);
     assert_eq!(json["units"][0]["samples"].as_array().unwrap().len(), 151);
     assert_eq!(json["units"][0]["latch_events"][0]["event"], "latch");
