@@ -878,6 +878,10 @@ fn print_gait_check(r: &limms::check::gait::GaitCheckReport) {
         r.max_joint_speed,
         r.joint_speed_limit
     );
+    println!(
+        "between sub-steps (reported): largest joint step {:.3} rad; a leg blended half-way drifts at most {:.2e} m at its far end",
+        r.max_joint_step, r.max_blend_drift
+    );
 }
 
 fn run_render(path: &Path, out: Option<PathBuf>) -> ExitCode {

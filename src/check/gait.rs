@@ -7,7 +7,7 @@
 //! | family | what is verified | violation |
 //! |---|---|---|
 //! | `structure` | version 1, the plan's scenario; each segment's knots in range and, at each of them, its box in `quadruped_body` on its four legs (the listed end on the listed face); sub-step times strictly increasing from the first knot's time to the last's, every knot of the segment a sub-step at its time; 4 legs per sub-step in segment order, 8 points each, every number finite; `order` the four leg units | ∞, or the time error (s) |
-//! | `knots` | at a knot sub-step, body = the plan's box centre, every point = the plan's frame origin, a foot in stance exactly when the plan's unit has ground contact | m; 1 for a phase |
+//! | `knots` | at a knot sub-step, body = the plan's box centre, the foot = the plan's (at the segment's first knot, every point = the plan's frame origin: the gait starts from the plan's configuration; later, a leg may reach the same face in another configuration), a foot in stance exactly when the plan's unit has ground contact | m; 1 for a phase |
 //! | `stance` | a foot in stance at two consecutive sub-steps does not move: ‖Δp_f‖ ≤ 1e-9 m (this family's tolerance is min(tolerance, 1e-9)) | m |
 //! | `clearance` | a foot in stance stands on a floor (\|z − floor\|); a foot in `swing` is ≥ h − tol above the floor below it (h = `settings.clearance`); in `lift` / `land` it is not below the floor; every frame point of every leg lies in some scenario region (no link through the floor) | m |
 //! | `schedule` | at most one foot off the ground per sub-step (and it is `swing_unit`); each swing (a maximal run of non-stance sub-steps of one leg) runs lift* swing* land*; each swing is by the successor, in the cyclic `order`, of the leg that swung before | 1 per broken rule |
@@ -24,10 +24,10 @@ use super::Acc;
 use crate::formulation::{BoxMode, ContactKind, EndName, Target};
 use crate::gait::{FootPhase, Gait, GaitLeg, GaitSegment, GAIT_VERSION};
 use crate::model::{face_offset, Polytope, FACE_NORMALS, FRAMES, LINKS};
-use crate::motion::rotation::{axis_of, Axis};
+use crate::motion::rotation::{axis_of, from_quaternion, quaternion, same_hemisphere, slerp, Axis};
 use crate::motion::{forward_kinematics, Pose, JOINTS};
 use crate::output::plan::{FamilyCheck, Plan};
-use crate::scenario::RegionKind;
+use crate::scenario::{RegionKind, Robot};
 
 /// Names of the gait families, in report order.
 pub const GAIT_FAMILIES: [&str; 7] = [
@@ -60,6 +60,15 @@ pub struct GaitCheckReport {
     pub max_joint_speed: f64,
     /// `robot.joint_speed`, rad/s.
     pub joint_speed_limit: f64,
+    /// Largest |Δθ| of any leg joint between consecutive sub-steps, rad
+    /// (reported): how far apart the sub-steps are in joint space.
+    pub max_joint_step: f64,
+    /// Largest drift of a leg's far end (point 7) when a leg is blended
+    /// half-way between consecutive sub-steps as a joint trajectory is
+    /// (base position and θ averaged, R₀ slerped), from the average of its
+    /// two positions, m (reported): how well a trajectory through the
+    /// sub-steps keeps a stance foot or a latch in place between them.
+    pub max_blend_drift: f64,
 }
 
 /// Signed distance of `c` to the edges of the convex hull of `points`:
@@ -346,9 +355,20 @@ fn check_segment(
                     gv(step.boxes[seg.box_index].position)
                 )
             });
-            for leg in &s.legs {
+            for (leg, g_leg) in s.legs.iter().zip(&seg.legs) {
                 let u = &step.units[leg.unit];
-                for (j, (p, f)) in leg.points.iter().zip(&u.frames).enumerate() {
+                // The first knot hands the plan's configuration to the gait;
+                // at the later ones, the foot (the legs may take another of
+                // the configurations that reach the same face).
+                let points: Vec<usize> = if t == seg.first_knot {
+                    (0..FRAMES).collect()
+                } else {
+                    vec![g_leg.foot_frame()]
+                };
+                for j in points {
+                    let (Some(p), Some(f)) = (leg.points.get(j), u.frames.get(j)) else {
+                        continue;
+                    };
                     knots.add(dist(*p, f.position), || {
                         format!(
                             "{}: unit {} point {j} {} vs the plan's {}",
@@ -615,6 +635,8 @@ pub fn check_gait(plan: &Plan, gait: &Gait, tolerance: f64) -> GaitCheckReport {
         min_margin: f64::INFINITY,
         max_joint_speed: 0.0,
         joint_speed_limit: plan.scenario.robot.joint_speed,
+        max_joint_step: 0.0,
+        max_blend_drift: 0.0,
     };
     acc[0].rule(gait.version != GAIT_VERSION, || {
         format!("version {} (expected {GAIT_VERSION})", gait.version)
@@ -641,7 +663,10 @@ pub fn check_gait(plan: &Plan, gait: &Gait, tolerance: f64) -> GaitCheckReport {
             }
             if readable {
                 check_segment(&sc, gait, seg, k, &mut acc, &mut report);
-                report.max_joint_speed = report.max_joint_speed.max(joint_speed(seg));
+                let (speed, step, drift) = joint_steps(&plan.scenario.robot, seg);
+                report.max_joint_speed = report.max_joint_speed.max(speed);
+                report.max_joint_step = report.max_joint_step.max(step);
+                report.max_blend_drift = report.max_blend_drift.max(drift);
             }
         }
     }));
@@ -671,18 +696,34 @@ pub fn check_gait(plan: &Plan, gait: &Gait, tolerance: f64) -> GaitCheckReport {
     report
 }
 
-/// Largest |Δθ_k|/Δt between consecutive sub-steps of a segment, rad/s.
-fn joint_speed(seg: &GaitSegment) -> f64 {
-    let mut w: f64 = 0.0;
+/// Between consecutive sub-steps of a segment: the largest |Δθ_k|/Δt
+/// (rad/s), the largest |Δθ_k| (rad), and the largest blend drift (m, see
+/// [`GaitCheckReport::max_blend_drift`]).
+fn joint_steps(robot: &Robot, seg: &GaitSegment) -> (f64, f64, f64) {
+    let (mut speed, mut step, mut drift): (f64, f64, f64) = (0.0, 0.0, 0.0);
     for pair in seg.substeps.windows(2) {
         let dt = pair[1].time - pair[0].time;
         for (a, b) in pair[0].legs.iter().zip(&pair[1].legs) {
             for k in 0..JOINTS {
-                w = w.max((b.angles[k] - a.angles[k]).abs() / dt);
+                let d = (b.angles[k] - a.angles[k]).abs();
+                speed = speed.max(d / dt);
+                step = step.max(d);
             }
+            let qa = quaternion(&a.base_rotation);
+            let qb = same_hemisphere(quaternion(&b.base_rotation), qa);
+            let base = Pose {
+                position: scale(add(a.points[0], b.points[0]), 0.5),
+                rotation: from_quaternion(slerp(qa, qb, 0.5)),
+            };
+            let angles = std::array::from_fn(|k| 0.5 * (a.angles[k] + b.angles[k]));
+            let end = forward_kinematics(robot, &base, &angles)[FRAMES - 1].position;
+            drift = drift.max(dist(
+                end,
+                scale(add(a.points[FRAMES - 1], b.points[FRAMES - 1]), 0.5),
+            ));
         }
     }
-    w
+    (speed, step, drift)
 }
 
 #[cfg(test)]

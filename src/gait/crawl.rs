@@ -1,6 +1,8 @@
 //! The crawl generator of one quadruped segment (the schedule and the body
 //! trajectory; see the module doc of `gait`).
 
+use std::f64::consts::TAU;
+
 use rayon::prelude::*;
 
 use super::ik::{solve_leg, wrist_distance, IkFailure, LegPose, LegTask};
@@ -12,8 +14,8 @@ use crate::check::gait::{floor_below, support_margin};
 use crate::check::v3::{add, dist, scale, sub, V3};
 use crate::formulation::EndName;
 use crate::model::{face_offset, World, FACE_NORMALS, FRAMES};
-use crate::motion::rotation::M3;
 use crate::motion::rotation::{from_quaternion, quaternion, same_hemisphere, slerp};
+use crate::motion::rotation::{mul, transpose, M3};
 use crate::motion::{forward_kinematics, UnitMotion, JOINTS};
 use crate::motion::{Angles, Pose};
 use crate::output::plan::Plan;
@@ -29,6 +31,15 @@ const BODY_STEP: f64 = 1e-3;
 const HOMOTOPY_SPLITS: usize = 16;
 /// Reach every leg keeps in hand when the body's target is chosen, m.
 const REACH_SLACK: f64 = 0.02;
+/// A swinging leg that moves more than this between sub-steps is carried
+/// over by intermediate ones, each at most this far, rad ([`Ctx::bridge`]).
+const BRIDGE_STEP: f64 = 0.05;
+/// A swinging foot travels this much above the clearance, m: room for the
+/// joint-space sub-steps of a bridge, which sag below the straight path.
+const SWING_ROOM: f64 = 0.03;
+/// A bridge's foot that sags below its phase's height is put back this far
+/// above it, m.
+const BRIDGE_LIFT: f64 = 0.005;
 /// Half-width of the square the body's target is searched in, m.
 const TARGET_SEARCH: f64 = 0.4;
 /// Grid step of that search, m.
@@ -40,6 +51,34 @@ fn lerp(a: V3, b: V3, u: f64) -> V3 {
 
 fn smoothstep(u: f64) -> f64 {
     u * u * (3.0 - 2.0 * u)
+}
+
+/// The pose a fraction `u` of the way from `a` to `b` (θ linear, R₀ slerped).
+fn blend(a: &LegPose, b: &LegPose, u: f64) -> LegPose {
+    let qa = quaternion(&a.base);
+    let qb = same_hemisphere(quaternion(&b.base), qa);
+    LegPose {
+        base: from_quaternion(slerp(qa, qb, u)),
+        angles: std::array::from_fn(|k| a.angles[k] + u * (b.angles[k] - a.angles[k])),
+    }
+}
+
+/// `angles`, each moved by a multiple of 2π to within π of `near`'s.
+fn unwrapped(angles: &Angles, near: &Angles) -> Angles {
+    std::array::from_fn(|k| {
+        let d = angles[k] - near[k];
+        near[k] + d - (d / TAU).round() * TAU
+    })
+}
+
+/// How far apart two poses are: the largest joint change or rotation of R₀, rad.
+fn pose_distance(a: &LegPose, b: &LegPose) -> f64 {
+    let r = mul(&transpose(&a.base), &b.base);
+    let trace = r[0][0] + r[1][1] + r[2][2];
+    let turn = ((trace - 1.0) / 2.0).clamp(-1.0, 1.0).acos();
+    (0..JOINTS)
+        .map(|k| (a.angles[k] - b.angles[k]).abs())
+        .fold(turn, f64::max)
 }
 
 /// What every sub-step of a segment is computed from.
@@ -109,15 +148,9 @@ impl Ctx<'_> {
 
     /// The plan's configuration of leg `i` interpolated at `time` in step t → t+1.
     fn reference(&self, t: usize, i: usize, time: f64) -> LegPose {
-        let (a, b) = (self.knot_pose(t, i), self.knot_pose(t + 1, i));
         let m = &self.motions[self.leg(i).unit];
         let u = ((time - m.times[t]) / (m.times[t + 1] - m.times[t])).clamp(0.0, 1.0);
-        let qa = quaternion(&a.base);
-        let qb = same_hemisphere(quaternion(&b.base), qa);
-        LegPose {
-            base: from_quaternion(slerp(qa, qb, u)),
-            angles: std::array::from_fn(|k| a.angles[k] + u * (b.angles[k] - a.angles[k])),
-        }
+        blend(&self.knot_pose(t, i), &self.knot_pose(t + 1, i), u)
     }
 
     fn task(&self, i: usize, body: V3, foot: V3) -> LegTask {
@@ -138,7 +171,8 @@ impl Ctx<'_> {
     /// each solved from the one before: a continuation that follows the
     /// same branch of the chain. Failing that, the plan's configurations
     /// (interpolated, then the two knots') are tried as starts; such a
-    /// switch of branch shows up as joint speed ([`super::max_joint_speed`]).
+    /// switch of branch is bridged when the leg swings ([`Ctx::bridge`]),
+    /// and otherwise shows as a joint step in `check::gait`'s report.
     fn place(
         &self,
         t: usize,
@@ -149,13 +183,10 @@ impl Ctx<'_> {
     ) -> Result<Vec<LegPose>> {
         (0..feet.len())
             .map(|i| {
+                // Each solve prefers its start: the legs move as little as
+                // the task asks (continuity between sub-steps).
                 let solve = |body: V3, foot: V3, start: &LegPose| {
-                    solve_leg(
-                        self.robot,
-                        &self.task(i, body, foot),
-                        start,
-                        &self.reference(t, i, time),
-                    )
+                    solve_leg(self.robot, &self.task(i, body, foot), start, start)
                 };
                 let mut result = solve(body, feet[i], &from.poses[i]);
                 let mut parts = 2;
@@ -178,8 +209,18 @@ impl Ctx<'_> {
                     if !matches!(result, Err(IkFailure::NotConverged(_))) {
                         break;
                     }
+                    if std::env::var_os("LIMMS_DEBUG_IK").is_some() {
+                        let unit = self.leg(i).unit;
+                        eprintln!("gait: t = {time:.4} s, unit {unit} starts from the plan ({result:?})");
+                    }
                     result = solve(body, feet[i], &start());
                 }
+                // The same configuration with each angle nearest the last
+                // (θ and θ ± 2π are one joint position).
+                let result = result.map(|p| LegPose {
+                    angles: unwrapped(&p.angles, &from.poses[i].angles),
+                    ..p
+                });
                 result.map_err(|e| {
                     Error::Plan(format!(
                         "gait refinement: at t = {time:.3} s (between knots {t} and {}), leg unit {} \
@@ -328,6 +369,83 @@ impl Ctx<'_> {
                 (base, angles, points)
             }
         }
+    }
+
+    /// Leg `i`'s chain read from its latch, for a pose read from its foot
+    /// at `foot`: (the latched end's frame rotation, the reversed angles).
+    fn latch_rooted(&self, pose: &LegPose, foot: V3) -> LegPose {
+        let frames = pose.frames(self.robot, foot);
+        let (base, angles) = reverse_chain(self.robot, &frames[FRAMES - 2].rotation, &pose.angles);
+        LegPose { base, angles }
+    }
+
+    /// The sub-steps that carry swinging leg `i` from its pose in `prev`
+    /// to its pose in `next` when that is more than [`BRIDGE_STEP`] rad
+    /// (its inverse kinematics changed configuration, or the foot's path
+    /// passed close to a singular one): the leg moves in joint space read
+    /// from its latch, which stays on the face of `prev`'s body, while the
+    /// body and the other legs wait. Each intermediate foot must keep the
+    /// phase's height (at least the clearance in `swing`, the floor in
+    /// `lift` and `land`), every link stays above the floor and the centre
+    /// of mass in the support polygon; `None` when one does not (or the
+    /// unit cannot be read from its latch, [`symmetric_unit`]): the jump is
+    /// then left as it is, and shows as a joint step in `check::gait`.
+    fn bridge(&self, prev: &State, next: &State, i: usize) -> Option<Vec<State>> {
+        let phase = next.phases[i];
+        if phase == FootPhase::Stance || prev.phases[i] != phase || !symmetric_unit(self.robot) {
+            return None;
+        }
+        let a = self.latch_rooted(&prev.poses[i], prev.feet[i]);
+        let mut b = self.latch_rooted(&next.poses[i], next.feet[i]);
+        b.angles = unwrapped(&b.angles, &a.angles);
+        let parts = (pose_distance(&a, &b) / BRIDGE_STEP).ceil() as usize;
+        if parts < 2 {
+            return None;
+        }
+        let anchor = self.task(i, prev.body, prev.feet[i]).anchor;
+        let h = self.settings.clearance;
+        (1..parts)
+            .map(|k| {
+                let latch = blend(&a, &b, k as f64 / parts as f64);
+                let base = Pose {
+                    position: anchor,
+                    rotation: latch.base,
+                };
+                let frames = forward_kinematics(self.robot, &base, &latch.angles);
+                let (rotation, angles) =
+                    reverse_chain(self.robot, &frames[FRAMES - 2].rotation, &latch.angles);
+                let mut foot = frames[FRAMES - 1].position;
+                let mut pose = LegPose {
+                    base: rotation,
+                    angles: unwrapped(&angles, &prev.poses[i].angles),
+                };
+                let floor = self.floor(foot);
+                let least = if phase == FootPhase::Swing {
+                    floor + h
+                } else {
+                    floor
+                };
+                if foot[2] < least {
+                    // The blend sags below the phase's height: the foot is
+                    // lifted back to it (the nearest pose that has it there).
+                    foot[2] = least + BRIDGE_LIFT;
+                    pose =
+                        solve_leg(self.robot, &self.task(i, prev.body, foot), &pose, &pose).ok()?;
+                }
+                let low = pose
+                    .frames(self.robot, foot)
+                    .iter()
+                    .any(|f| f.position[2] < self.floor(f.position));
+                if low {
+                    return None;
+                }
+                let mut s = prev.clone();
+                s.feet[i] = foot;
+                s.poses[i] = pose;
+                s.com = self.com(s.body, &s.feet, &s.poses);
+                (self.margin(&s.feet, &s.phases, s.com) >= 0.0).then_some(s)
+            })
+            .collect()
     }
 
     fn sample(&self, time: f64, knot: Option<usize>, kind: SubStepKind, s: &State) -> SubStep {
@@ -494,7 +612,7 @@ impl Ctx<'_> {
     /// the air), travel (smoothstep in x, y), vertical landing (s ≥ 0.8,
     /// unless it ends in the air); with its phase.
     fn foot_path(&self, a: V3, b: V3, s: f64, air_start: bool, air_end: bool) -> (V3, FootPhase) {
-        let h = self.settings.clearance;
+        let h = self.settings.clearance + SWING_ROOM;
         let (s1, s2) = (
             if air_start { 0.0 } else { 0.2 },
             if air_end { 1.0 } else { 0.8 },
@@ -517,7 +635,7 @@ impl Ctx<'_> {
         };
         let phase = if s >= 1.0 && !air_end {
             FootPhase::Stance
-        } else if p[2] >= self.floor(p) + h - 1e-9 {
+        } else if p[2] >= self.floor(p) + self.settings.clearance - 1e-9 {
             FootPhase::Swing
         } else if s < 0.5 {
             FootPhase::Lift
@@ -604,7 +722,15 @@ impl Walk<'_, '_> {
             phases[i] = phase;
             let time = clock.tick();
             let z = clock.body_z(time);
+            let prev = s.clone();
             *s = ctx.state_for_com(t, time, goal, z, &feet, &phases, s)?;
+            if let (Some(bridge), Some(last)) = (ctx.bridge(&prev, s, i), self.out.last()) {
+                let (t0, parts) = (last.time, bridge.len() + 1);
+                for (k, b) in bridge.iter().enumerate() {
+                    let at = t0 + (time - t0) * (k + 1) as f64 / parts as f64;
+                    self.out.push(ctx.sample(at, None, SubStepKind::Swing, b));
+                }
+            }
             self.out.push(ctx.sample(time, None, SubStepKind::Swing, s));
         }
         Ok(())
@@ -709,7 +835,11 @@ impl Walk<'_, '_> {
         for n in 1..=st.settle_substeps {
             let time = clock.tick();
             if n == st.settle_substeps {
-                *s = knot.clone();
+                // The knot's body, feet and contacts; the legs placed from
+                // their last poses (the plan's configuration of the legs is
+                // one of many for the same task, and snapping to it would
+                // jump).
+                *s = ctx.state_at(t, tb, knot.body, &knot.feet, &knot.phases, s)?;
                 self.out
                     .push(ctx.sample(tb, Some(t + 1), SubStepKind::Knot, s));
             } else {

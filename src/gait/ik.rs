@@ -13,7 +13,10 @@
 //!     + w² (‖θ − θ_ref‖² + ‖log(R_refᵀR₀)‖²)
 //! ```
 //!
-//! from the previous sub-step's solution (continuity), followed by
+//! from the previous sub-step's solution (the crawl also takes it as the
+//! reference: continuity), where the floor rows keep frames 1…7
+//! [`FLOOR_MARGIN`] above the floor, or at their starting height when that
+//! is lower, followed by
 //! minimum-norm Gauss–Newton steps on the task rows alone, which bring the
 //! tip to the anchor to ≤ 1e-9 m. Forward kinematics is
 //! [`crate::motion::forward_kinematics`]; derivatives are forward
@@ -146,12 +149,25 @@ fn task_rows_of(task: &LegTask, frames: &[Frame], out: &mut Vec<f64>) {
     out.extend(scale(dir, DIRECTION_SCALE));
 }
 
-/// All residual rows: task, floor (frames 1…7), regularisation (θ, R₀).
+/// The heights frames 1…7 are kept above in the least-squares stage:
+/// [`FLOOR_MARGIN`] over the floor, or the frame's height in `start` when
+/// that is lower (a link that starts near the floor may stay there, so the
+/// solve does not jump to lift it).
+fn floor_targets(robot: &Robot, task: &LegTask, start: &LegPose) -> [f64; FRAMES - 1] {
+    let frames = start.frames(robot, task.foot);
+    std::array::from_fn(|j| {
+        (task.floor + FLOOR_MARGIN).min(frames[j + 1].position[2].max(task.floor))
+    })
+}
+
+/// All residual rows: task, floor (frames 1…7 above `floor`), regularisation
+/// (θ, R₀).
 fn all_rows(
     robot: &Robot,
     task: &LegTask,
     pose: &LegPose,
     reference: &LegPose,
+    floor: &[f64; FRAMES - 1],
     w: f64,
 ) -> Vec<f64> {
     let frames = pose.frames(robot, task.foot);
@@ -160,7 +176,8 @@ fn all_rows(
     r.extend(
         frames[1..]
             .iter()
-            .map(|f| (task.floor + FLOOR_MARGIN - f.position[2]).max(0.0)),
+            .zip(floor)
+            .map(|(f, z)| (z - f.position[2]).max(0.0)),
     );
     r.extend((0..JOINTS).map(|k| w * (pose.angles[k] - reference.angles[k])));
     let rel = mul(&transpose(&reference.base), &pose.base);
@@ -257,10 +274,11 @@ pub fn solve_leg(
         return Err(IkFailure::OutOfReach { distance, reach });
     }
     let mut pose = *start;
+    let floor = floor_targets(robot, task, start);
     // Levenberg–Marquardt with a decreasing regularisation weight: the
     // first solve picks the configuration, the later ones tighten the task.
     for w in [REGULARISATION, REGULARISATION * 1e-2, REGULARISATION * 1e-4] {
-        let rows = |p: &LegPose| all_rows(robot, task, p, reference, w);
+        let rows = |p: &LegPose| all_rows(robot, task, p, reference, &floor, w);
         let mut r = rows(&pose);
         let mut mu = 1e-3;
         for _ in 0..40 {
@@ -309,24 +327,20 @@ pub fn solve_leg(
         if sq(&rt).sqrt() < 1e-13 {
             break;
         }
-        // The frames at (or within FLOOR_ACTIVE of) the floor join the task
-        // as rows that hold them at floor + FLOOR_ACTIVE: the step then
-        // slides along the floor instead of stopping at it.
-        let active: Vec<usize> = pose.frames(robot, task.foot)[1..]
+        // The frames within FLOOR_ACTIVE of the floor join the task as rows
+        // that hold them at their height (not below the floor): the step
+        // then slides along the floor instead of stopping at it.
+        let active: Vec<(usize, f64)> = pose.frames(robot, task.foot)[1..]
             .iter()
             .enumerate()
             .filter(|(_, f)| f.position[2] < task.floor + FLOOR_ACTIVE)
-            .map(|(j, _)| j + 1)
+            .map(|(j, f)| (j + 1, f.position[2].max(task.floor)))
             .collect();
         let rows = |p: &LegPose| {
             let frames = p.frames(robot, task.foot);
             let mut r = Vec::with_capacity(6 + active.len());
             task_rows_of(task, &frames, &mut r);
-            r.extend(
-                active
-                    .iter()
-                    .map(|&j| frames[j].position[2] - task.floor - FLOOR_ACTIVE),
-            );
+            r.extend(active.iter().map(|&(j, z)| frames[j].position[2] - z));
             r
         };
         let r0 = rows(&pose);
@@ -371,9 +385,9 @@ pub fn solve_leg(
         eprintln!(
             "ik: start error {:.3e} rows {:?}\n    end error {:.3e} rows {:?}",
             task_error(robot, task, start),
-            all_rows(robot, task, start, reference, REGULARISATION),
+            all_rows(robot, task, start, reference, &floor, REGULARISATION),
             error,
-            all_rows(robot, task, &pose, reference, REGULARISATION)
+            all_rows(robot, task, &pose, reference, &floor, REGULARISATION)
         );
     }
     if error <= TASK_TOLERANCE {

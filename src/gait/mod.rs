@@ -24,9 +24,14 @@
 //!
 //! After the last cycle a **settle** moves the body to the next knot's box
 //! position. The body's height follows the knots linearly in time; boxes
-//! never rotate. At every coarse knot the gait is the plan itself (feet,
-//! box, and each leg's joint angles as `motion::unit_motion` recovers
-//! them), so the refined motion splices into the plan's trajectory.
+//! never rotate. The gait starts in the plan's own state at the segment's
+//! first knot (feet, box, and each leg's joint angles as
+//! `motion::unit_motion` recovers them). At every later knot it has the
+//! plan's box, feet and contacts, but each leg keeps the configuration it
+//! walked into: the plan's is one of many that reach the same face from
+//! the same foot, and snapping to it would jump. The motion after the
+//! segment goes on from the gait's last configuration to the plan's next
+//! knot.
 //!
 //! **Centre of mass.** c is the centre of mass of the box and the four leg
 //! units (each link's mass [`Robot::link_mass`] at its midpoint), not the
@@ -37,17 +42,29 @@
 //! positive inside (`check::gait::support_margin`).
 //!
 //! Each sub-step places every leg by inverse kinematics ([`ik`]) from the
-//! previous sub-step: the foot is the chain's first frame, the latch stays on its box
-//! face pointing into it, and the solution nearest (weighted) to the
-//! plan's joint angles interpolated between the knots is taken, so the
-//! gait ends each step in the plan's configuration. The body position of a
-//! shift or swing sub-step is the one whose c is at its target (Newton on
-//! the two horizontal coordinates).
+//! previous sub-step: the foot is the chain's first frame, the latch stays
+//! on its box face pointing into it, and the solution nearest the previous
+//! one is taken (continuity; a move the local solve cannot follow is split
+//! into smaller ones, and only as a last resort started from the plan's
+//! configuration). Angles are kept within π of the previous sub-step's.
+//! The body position of a shift or swing sub-step is the one whose c is at
+//! its target (Newton on the two horizontal coordinates).
 //!
-//! The refinement keeps the plan's timing: a coarse step's duration is
-//! divided evenly over its sub-steps. Joint speeds are reported
-//! ([`GaitSummary::max_joint_speed`], `limms export`), not enforced.
-//! `check::gait` verifies a gait independently.
+//! **Bridges.** When the swinging leg still moves more than 0.05 rad
+//! between two swing sub-steps (its configuration changed, or the foot
+//! passed near a singular one), sub-steps are inserted that move it in
+//! joint space read from its latch, which stays on the face, while the
+//! body and the other legs wait; a foot that sags below its phase's height
+//! is lifted back by inverse kinematics. The swinging foot travels 3 cm
+//! above the clearance to leave room for that.
+//!
+//! The refinement keeps the plan's clock: a coarse step's duration is
+//! divided evenly over its sub-steps, so joint speeds on that clock are
+//! far above the limit ([`GaitSummary::max_joint_speed`], reported). The
+//! gait is static, so it is valid at any speed: `limms export` retimes it
+//! to the joint speed limit. `check::gait` verifies a gait independently
+//! and reports the largest joint step between sub-steps and how far a leg
+//! blended half-way between them drifts at its far end.
 
 mod crawl;
 pub mod ik;

@@ -1,12 +1,14 @@
 //! A plan's joint-space motion with its refined gait spliced in: within
 //! each refined segment the legs follow the gait's sub-steps instead of the
-//! plan's knots (the gait equals the plan at the knots, so the splice is
-//! continuous). `limms export --rate` samples these motions when a
-//! `gait.json` lies beside the plan.
+//! plan's knots. The gait starts in the plan's configuration at the
+//! segment's first knot; at its later knots it has the plan's body and
+//! feet, but a leg may reach its face in another configuration, from which
+//! the motion goes on to the plan's next knot. `limms export --rate`
+//! samples these motions when a `gait.json` lies beside the plan.
 
 use super::Gait;
 use crate::check::gait::check_gait;
-use crate::motion::{plan_motions, Pose, Trajectory, UnitMotion};
+use crate::motion::{plan_motions, Pose, Timing, Trajectory, UnitMotion};
 use crate::output::plan::Plan;
 use crate::{Error, Result};
 
@@ -59,7 +61,8 @@ pub fn motions_with_gait(plan: &Plan, gait: &Gait) -> Result<Vec<UnitMotion>> {
 }
 
 /// The plan sampled at `rate` Hz with its gait spliced in
-/// ([`motions_with_gait`], `Trajectory::from_motions`).
-pub fn gait_trajectory(plan: &Plan, gait: &Gait, rate: f64) -> Result<Trajectory> {
-    Trajectory::from_motions(plan, &motions_with_gait(plan, gait)?, rate)
+/// ([`motions_with_gait`], `Trajectory::from_motions_with_timing`), on the
+/// clock `timing` asks for (retimed to the joint speed limit, or the plan's).
+pub fn gait_trajectory(plan: &Plan, gait: &Gait, rate: f64, timing: Timing) -> Result<Trajectory> {
+    Trajectory::from_motions_with_timing(plan, &motions_with_gait(plan, gait)?, rate, timing)
 }

@@ -17,9 +17,10 @@ use std::path::Path;
 
 use limms::check::gait::{check_gait, support_margin, GaitCheckReport};
 use limms::gait::ik::{solve_leg, LegPose, LegTask};
+use limms::gait::motion::gait_trajectory;
 use limms::gait::{refine_gait, FootPhase, Gait, GaitSettings};
 use limms::model::{face_offset, FACE_NORMALS};
-use limms::motion::forward_kinematics;
+use limms::motion::{forward_kinematics, Timing};
 use limms::output::plan::Plan;
 
 use super::common::{limms, temp_dir};
@@ -286,4 +287,16 @@ fn the_real_quadruped_walk_plan_refines_into_a_checked_crawl() {
     assert!(gait.summary.min_margin >= 0.0);
     let report = check_gait(&plan, &gait, 1e-6);
     assert!(report.passed, "{report:?}");
+    // Continuous: no configuration jumps between sub-steps, so a joint
+    // trajectory through them keeps stance feet and latches in place
+    // (measured 0.333 rad and 5.6 mm on 2026-12-16).
+    assert!(report.max_joint_step < 0.5, "{}", report.max_joint_step);
+    assert!(report.max_blend_drift < 0.01, "{}", report.max_blend_drift);
+    // Retimed (the gait is static), the export keeps every joint within
+    // the speed limit; on the plan's clock it does not.
+    let retimed = gait_trajectory(&plan, &gait, 50.0, Timing::Retimed).expect("exports");
+    assert!(retimed.within_speed_limit(), "{}", retimed.speed_report());
+    assert!(retimed.duration > plan.steps.last().expect("knots").time);
+    let plan_clock = gait_trajectory(&plan, &gait, 50.0, Timing::Plan).expect("exports");
+    assert!(!plan_clock.within_speed_limit());
 }
