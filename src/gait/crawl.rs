@@ -391,8 +391,15 @@ impl Ctx<'_> {
     /// unit cannot be read from its latch, [`symmetric_unit`]): the jump is
     /// then left as it is, and shows as a joint step in `check::gait`.
     fn bridge(&self, prev: &State, next: &State, i: usize) -> Option<Vec<State>> {
-        let phase = next.phases[i];
-        if phase == FootPhase::Stance || prev.phases[i] != phase || !symmetric_unit(self.robot) {
+        // The phase in between: the swing's own, or lift (land) when the
+        // foot leaves (reaches) the floor.
+        let phase = match (prev.phases[i], next.phases[i]) {
+            (FootPhase::Stance, FootPhase::Lift) => FootPhase::Lift,
+            (FootPhase::Land, FootPhase::Stance) => FootPhase::Land,
+            (a, b) if a == b && a != FootPhase::Stance => a,
+            _ => return None,
+        };
+        if !symmetric_unit(self.robot) {
             return None;
         }
         let a = self.latch_rooted(&prev.poses[i], prev.feet[i]);
@@ -442,6 +449,7 @@ impl Ctx<'_> {
                 let mut s = prev.clone();
                 s.feet[i] = foot;
                 s.poses[i] = pose;
+                s.phases[i] = phase;
                 s.com = self.com(s.body, &s.feet, &s.poses);
                 (self.margin(&s.feet, &s.phases, s.com) >= 0.0).then_some(s)
             })

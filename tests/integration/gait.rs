@@ -289,7 +289,7 @@ fn the_real_quadruped_walk_plan_refines_into_a_checked_crawl() {
     assert!(report.passed, "{report:?}");
     // Continuous: no configuration jumps between sub-steps, so a joint
     // trajectory through them keeps stance feet and latches in place
-    // (measured 0.333 rad and 5.6 mm on 2026-12-16).
+    // (measured 0.294 rad and 5.6 mm on 2026-12-16).
     assert!(report.max_joint_step < 0.5, "{}", report.max_joint_step);
     assert!(report.max_blend_drift < 0.01, "{}", report.max_blend_drift);
     // Retimed (the gait is static), the export keeps every joint within
