@@ -215,6 +215,11 @@ pub struct IterationReport {
     pub nlp_seconds: f64,
     /// Per-knot NLPs that did not converge.
     pub nlp_failures: usize,
+    /// Per-knot NLPs stopped by their wall-clock limit (whatever point they
+    /// returned): where they stop depends on the machine's speed, so a run
+    /// with any is not reproducible to the digit.
+    #[serde(default)]
+    pub nlp_time_limits: usize,
     /// Consensus weight W of this iteration.
     pub weight: f64,
 }
@@ -434,7 +439,7 @@ fn solve_knot(
     targets: &[(Quantity, usize, f64, f64)],
     backend: &dyn NlpBackend,
     settings: &NlpSettings,
-) -> (KnotState, NlpStatus) {
+) -> (KnotState, NlpStatus, bool) {
     let mut nb = NlpBuilder::new(s, world);
     let idx = nb.add_knot(t, modes, guess);
     let kv = nb.knots[idx].clone();
@@ -479,12 +484,13 @@ fn solve_knot(
     }
     // A point that satisfies every constraint is usable whatever the status
     // (ripopt reports tiny-step stops on converged points).
+    let timed_out = sol.status == NlpStatus::TimeLimit;
     let status = if worst <= 1e-6 {
         NlpStatus::Acceptable.max_with(sol.status)
     } else {
         sol.status
     };
-    (kv.read(&sol.x), status)
+    (kv.read(&sol.x), status, timed_out)
 }
 
 /// The continuous part with the modes held: with every binary fixed the MIP
@@ -827,7 +833,7 @@ pub fn run(
             let target = (e.scale * x[e.mip.index()] + dual[i]) / e.scale;
             targets[e.t].push((e.what, e.k, target, w_nlp * e.scale * e.scale));
         }
-        let results: Vec<(KnotState, NlpStatus)> = (0..mip.horizon)
+        let results: Vec<(KnotState, NlpStatus, bool)> = (0..mip.horizon)
             .into_par_iter()
             .map(|t| {
                 solve_knot(
@@ -845,6 +851,7 @@ pub fn run(
         let nlp_seconds = clock.elapsed().as_secs_f64();
         nlp_total += nlp_seconds;
         let failures = results.iter().filter(|r| !r.1.converged()).count();
+        let nlp_time_limits = results.iter().filter(|r| r.2).count();
         infeasible_knot = results.iter().any(|r| r.1 == NlpStatus::Infeasible);
         let results_status: Vec<String> = results.iter().map(|r| format!("{:?}", r.1)).collect();
         states = results.into_iter().map(|r| r.0).collect();
@@ -887,6 +894,7 @@ pub fn run(
             mip_seconds: sol.seconds,
             nlp_seconds,
             nlp_failures: failures,
+            nlp_time_limits,
             weight,
         };
         progress(Progress::Iteration(&report));

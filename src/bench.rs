@@ -13,6 +13,7 @@ use serde::Serialize;
 
 use crate::admm::ModeSearch;
 use crate::compare::{outcome, VariantStatus};
+use crate::output::plan::TimeLimitsHit;
 use crate::planner::{plan, PlanSettings};
 use crate::progress::Progress;
 use crate::scenario::Scenario;
@@ -93,6 +94,9 @@ pub struct BenchRun {
     pub joint_residual: [f64; 2],
     /// Largest violation after polish (checker).
     pub max_violation: f64,
+    /// Solves that ended on their wall-clock limit: a run with any may not
+    /// repeat to the digit.
+    pub time_limits_hit: TimeLimitsHit,
 }
 
 /// The median over the repeats of one scenario and configuration.
@@ -181,6 +185,7 @@ fn run_once(
         box_residual: [f64::NAN; 2],
         joint_residual: [f64::NAN; 2],
         max_violation: f64::NAN,
+        time_limits_hit: TimeLimitsHit::default(),
     };
     if let Some(p) = made {
         let st = &p.stats;
@@ -194,6 +199,7 @@ fn run_once(
             r.joint_residual = [res.joint_position.mean, res.joint_position.max];
         }
         r.max_violation = p.check.max_violation;
+        r.time_limits_hit = st.time_limits_hit;
     }
     r.total_seconds = clock.elapsed().as_secs_f64();
     r
@@ -321,13 +327,15 @@ impl std::fmt::Display for BenchReport {
             writeln!(f, "{name}: paper / limms total time = {ratio:.2}")?;
         }
         for r in &self.runs {
+            let run = format!("{} ({}, run {})", r.scenario, r.config.name(), r.repeat + 1);
             if let Some(why) = &r.reason {
+                writeln!(f, "{run}: {why}")?;
+            }
+            if r.time_limits_hit.total() > 0 {
                 writeln!(
                     f,
-                    "{} ({}, run {}): {why}",
-                    r.scenario,
-                    r.config.name(),
-                    r.repeat + 1
+                    "{run}: solves stopped on their wall-clock limit: {}",
+                    r.time_limits_hit
                 )?;
             }
         }

@@ -708,6 +708,7 @@ fn print_summary(p: &Plan) {
         "  seconds              MIP {:.2} | NLP {:.2} | polish {:.2} | total {:.2}",
         st.mip_seconds, st.nlp_seconds, st.polish_seconds, st.total_seconds
     );
+    println!("  wall-clock limits    {}", st.time_limits_hit);
     println!(
         "  MIP ({})            {} continuous + {} binary columns, {} rows",
         st.mip_solver, st.mip_continuous, st.mip_binary, st.mip_rows

@@ -12,7 +12,7 @@ use crate::formulation::{ContactKind, EndName, Family, StepModes};
 use crate::model::{World, LINKS};
 use crate::output::plan::{
     AdmmSection, BoxState, Connection, ContactForce, Frame, Plan, PolishSection, Stats, Step,
-    UnitState, SCHEMA_VERSION,
+    TimeLimitsHit, UnitState, SCHEMA_VERSION,
 };
 use crate::polish::{self, PolishOutcome, PolishScope};
 use crate::scenario::{ResolvedRule, RuleKind, Scenario};
@@ -71,6 +71,7 @@ pub fn plan(
     let worst = |p: &PolishOutcome| p.violation_after.iter().cloned().fold(0.0, f64::max);
     let reach = |p: &PolishOutcome| p.failed_knot.unwrap_or(usize::MAX);
     let mut polish_seconds = 0.0;
+    let mut polish_time_limits = 0;
     let mut on_iterate = |o: &AdmmOutcome| {
         let pol = polish::polish(
             s,
@@ -81,6 +82,7 @@ pub fn plan(
             PolishScope::UntilFirstFailure,
         );
         polish_seconds += pol.seconds;
+        polish_time_limits += pol.time_limits;
         let feasible = pol.failed_knot.is_none() && worst(&pol) <= settings.check_tolerance;
         let better = best
             .as_ref()
@@ -124,7 +126,17 @@ pub fn plan(
             PolishScope::AllKnots,
         );
         polish_seconds += pol.seconds;
+        polish_time_limits += pol.time_limits;
     }
+    let time_limits_hit = TimeLimitsHit {
+        mip: last
+            .history
+            .iter()
+            .filter(|r| r.mip_status.starts_with("time_limit"))
+            .count(),
+        nlp: last.history.iter().map(|r| r.nlp_time_limits).sum(),
+        polish: polish_time_limits,
+    };
     outcome.history = last.history;
     outcome.mip_seconds = last.mip_seconds;
     outcome.nlp_seconds = last.nlp_seconds;
@@ -143,6 +155,7 @@ pub fn plan(
         nlp_seconds: outcome.nlp_seconds,
         polish_seconds,
         total_seconds: clock.elapsed().as_secs_f64(),
+        time_limits_hit,
     };
     plan.check = crate::check::check_plan(&plan, settings.check_tolerance);
     Ok(plan)
@@ -374,6 +387,7 @@ fn assemble(s: &Scenario, admm: &AdmmOutcome, pol: &PolishOutcome, complete: boo
             nlp_seconds: 0.0,
             polish_seconds: 0.0,
             total_seconds: 0.0,
+            time_limits_hit: TimeLimitsHit::default(),
         },
         check: crate::output::plan::CheckReport {
             passed: false,

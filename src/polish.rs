@@ -34,6 +34,9 @@ pub struct PolishOutcome {
     pub violation_after: Vec<f64>,
     /// Solver iterations, summed over knots.
     pub iterations: usize,
+    /// Attempts stopped by their wall-clock limit (not reproducible to the
+    /// digit; the iteration limit should end them first).
+    pub time_limits: usize,
     /// Wall-clock seconds.
     pub seconds: f64,
     /// Free variables and (equality, inequality) rows of the reference model.
@@ -133,6 +136,7 @@ pub fn polish(
     let mut status = NlpStatus::Optimal;
     let mut failed_knot = None;
     let mut iterations = 0;
+    let mut time_limits = 0;
     for (t, modes) in admm.modes.iter().enumerate() {
         let g = guess(admm, t);
         if failed_knot.is_some() && scope == PolishScope::UntilFirstFailure {
@@ -185,6 +189,7 @@ pub fn polish(
             let compiled = CompiledNlp::new(&nb.model);
             let sol = backend.solve(&compiled, settings);
             iterations += sol.iterations;
+            time_limits += usize::from(sol.status == NlpStatus::TimeLimit);
             let per_family = violations(&nb.model, &sol.x);
             let (worst_family, worst) = per_family
                 .iter()
@@ -233,6 +238,7 @@ pub fn polish(
         violation_before,
         violation_after,
         iterations,
+        time_limits,
         seconds: clock.elapsed().as_secs_f64(),
         size,
     }

@@ -124,11 +124,17 @@ impl Drop for Reporter {
 /// The human line of one ADMM iteration.
 fn iteration_line(r: &IterationReport, elapsed: f64) -> String {
     let res = &r.residuals;
-    let failures = if r.nlp_failures > 0 {
+    let mut failures = if r.nlp_failures > 0 {
         format!("  ({} knot NLPs not converged)", r.nlp_failures)
     } else {
         String::new()
     };
+    if r.nlp_time_limits > 0 {
+        failures.push_str(&format!(
+            "  ({} at their wall-clock limit)",
+            r.nlp_time_limits
+        ));
+    }
     format!(
         "  iter {:>2}  r_pB {:.2e}/{:.2e}  r_pL {:.2e}/{:.2e}  r_RL {:.2e}/{:.2e}  {} {:>6.2}s ({})  NLP {:>6.2}s  elapsed {:>7.1}s{}",
         r.iteration,

@@ -190,6 +190,49 @@ pub struct Stats {
     pub polish_seconds: f64,
     /// End-to-end seconds.
     pub total_seconds: f64,
+    /// Solves that ended on their wall-clock limit (absent in older plans: 0).
+    #[serde(default)]
+    pub time_limits_hit: TimeLimitsHit,
+}
+
+/// Solves that ended on their wall-clock limit instead of a work limit
+/// (MIP nodes, NLP iterations). Where such a solve stops depends on the
+/// machine's speed, so a run with any may differ from the next; with none,
+/// the same scenario and settings give the same plan.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimeLimitsHit {
+    /// MIP solves (ADMM iterations whose MIP status is a time limit).
+    pub mip: usize,
+    /// Per-knot NLPs of the ADMM iterations.
+    pub nlp: usize,
+    /// Polish attempts.
+    pub polish: usize,
+}
+
+impl TimeLimitsHit {
+    /// All of them.
+    pub fn total(&self) -> usize {
+        self.mip + self.nlp + self.polish
+    }
+}
+
+impl std::fmt::Display for TimeLimitsHit {
+    /// "none" or "3 (MIP 1, NLP 2, polish 0): another run may differ".
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.total() == 0 {
+            write!(f, "none")
+        } else {
+            write!(
+                f,
+                "{} (MIP {}, NLP {}, polish {}): another run may differ",
+                self.total(),
+                self.mip,
+                self.nlp,
+                self.polish
+            )
+        }
+    }
 }
 
 /// The checker's verdict on one constraint family.

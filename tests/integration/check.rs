@@ -172,6 +172,7 @@ fn envelope(scenario: Scenario, steps: Vec<Step>) -> Plan {
             nlp_seconds: 0.0,
             polish_seconds: 0.0,
             total_seconds: 0.0,
+            time_limits_hit: Default::default(),
         },
         check: CheckReport {
             passed: false,

@@ -40,5 +40,24 @@ fn throwing_plans_identically_with_one_and_two_threads() {
     let one = plan_with_threads(1);
     let two = plan_with_threads(2);
     assert!(one["steps"].as_array().is_some_and(|s| !s.is_empty()));
+    // The premise: no solve stopped on its wall-clock limit.
+    assert_eq!(
+        one["stats"]["time_limits_hit"],
+        serde_json::json!({"mip": 0, "nlp": 0, "polish": 0})
+    );
     assert_eq!(one, two);
+}
+
+#[test]
+fn a_run_whose_solves_stop_on_their_time_limit_says_so() {
+    let s = Scenario::load("throwing").unwrap();
+    let mut settings = PlanSettings::default();
+    settings.admm.iterations = 1;
+    settings.admm.nlp.time_limit = 1e-9;
+    let p = plan(&s, &settings, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let hit = p.stats.time_limits_hit;
+    // Every knot NLP of the one iteration ran out of time.
+    assert_eq!(hit.nlp, s.horizon, "{hit:?}");
+    assert_eq!(p.admm.iterations[0].nlp_time_limits, s.horizon);
+    assert!(hit.to_string().contains("another run may differ"), "{hit}");
 }
