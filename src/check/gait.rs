@@ -24,7 +24,7 @@ use super::Acc;
 use crate::formulation::{BoxMode, ContactKind, EndName, Target};
 use crate::gait::{FootPhase, Gait, GaitLeg, GaitSegment, GAIT_VERSION};
 use crate::model::{face_offset, Polytope, FACE_NORMALS, FRAMES, LINKS};
-use crate::motion::rotation::{axis_of, from_quaternion, quaternion, same_hemisphere, slerp, Axis};
+use crate::motion::rotation::{axis_of, slerp_rotation, Axis};
 use crate::motion::{forward_kinematics, Pose, JOINTS};
 use crate::output::plan::{FamilyCheck, Plan};
 use crate::scenario::{RegionKind, Robot};
@@ -709,11 +709,9 @@ fn joint_steps(robot: &Robot, seg: &GaitSegment) -> (f64, f64, f64) {
                 speed = speed.max(d / dt);
                 step = step.max(d);
             }
-            let qa = quaternion(&a.base_rotation);
-            let qb = same_hemisphere(quaternion(&b.base_rotation), qa);
             let base = Pose {
                 position: scale(add(a.points[0], b.points[0]), 0.5),
-                rotation: from_quaternion(slerp(qa, qb, 0.5)),
+                rotation: slerp_rotation(&a.base_rotation, &b.base_rotation, 0.5),
             };
             let angles = std::array::from_fn(|k| 0.5 * (a.angles[k] + b.angles[k]));
             let end = forward_kinematics(robot, &base, &angles)[FRAMES - 1].position;

@@ -14,8 +14,7 @@ use crate::check::gait::{floor_below, support_margin};
 use crate::check::v3::{add, dist, scale, sub, V3};
 use crate::formulation::EndName;
 use crate::model::{face_offset, World, FACE_NORMALS, FRAMES};
-use crate::motion::rotation::{from_quaternion, quaternion, same_hemisphere, slerp};
-use crate::motion::rotation::{mul, transpose, M3};
+use crate::motion::rotation::{mul, slerp_rotation, transpose, M3};
 use crate::motion::{forward_kinematics, UnitMotion, JOINTS};
 use crate::motion::{Angles, Pose};
 use crate::output::plan::Plan;
@@ -55,10 +54,8 @@ fn smoothstep(u: f64) -> f64 {
 
 /// The pose a fraction `u` of the way from `a` to `b` (θ linear, R₀ slerped).
 fn blend(a: &LegPose, b: &LegPose, u: f64) -> LegPose {
-    let qa = quaternion(&a.base);
-    let qb = same_hemisphere(quaternion(&b.base), qa);
     LegPose {
-        base: from_quaternion(slerp(qa, qb, u)),
+        base: slerp_rotation(&a.base, &b.base, u),
         angles: std::array::from_fn(|k| a.angles[k] + u * (b.angles[k] - a.angles[k])),
     }
 }

@@ -167,6 +167,12 @@ pub fn slerp(a: [f64; 4], b: [f64; 4], s: f64) -> [f64; 4] {
     normalize4(std::array::from_fn(|i| wa * a[i] + wb * b[i]))
 }
 
+/// The rotation a fraction `s` of the way from `a` to `b` along the shorter
+/// arc ([`slerp`] of their quaternions).
+pub fn slerp_rotation(a: &M3, b: &M3, s: f64) -> M3 {
+    from_quaternion(slerp(quaternion(a), quaternion(b), s))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
