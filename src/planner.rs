@@ -64,7 +64,8 @@ pub fn plan(
     let mip_backend = settings.mip_solver.backend();
     let nlp_backend = crate::solve::ripopt::Ripopt;
     // Try to polish every ADMM iterate, up to its first knot that stays
-    // infeasible; stop at the first one that polishes to a feasible plan.
+    // infeasible; stop at the first one that polishes to a plan that passes
+    // the checker.
     // Otherwise the iterate that got furthest (ties: the smaller violation,
     // then the later iterate) is polished over all knots as the best effort.
     let mut best: Option<(AdmmOutcome, PolishOutcome)> = None;
@@ -83,7 +84,13 @@ pub fn plan(
         );
         polish_seconds += pol.seconds;
         polish_time_limits += pol.time_limits;
-        let feasible = pol.failed_knot.is_none() && worst(&pol) <= settings.check_tolerance;
+        // Feasible: every knot polished, and the plan they make passes the
+        // independent checker (which measures some families otherwise than
+        // the NLP's rows do).
+        let feasible = pol.failed_knot.is_none()
+            && worst(&pol) <= settings.check_tolerance
+            && crate::check::check_plan(&assemble(s, o, &pol, true), settings.check_tolerance)
+                .passed;
         let better = best
             .as_ref()
             .is_none_or(|(_, b)| (reach(&pol), -worst(&pol)) >= (reach(b), -worst(b)));

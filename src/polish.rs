@@ -46,9 +46,14 @@ pub struct PolishOutcome {
 /// Largest violation a polished knot may keep (well inside the checker's 1e-6).
 const TOLERANCE: f64 = 1e-8;
 
-/// A knot attempt that ends this close to feasible is restarted once from
-/// its own result before the next kind of attempt.
+/// A knot attempt that ends this close to feasible is restarted from its own
+/// result before the next kind of attempt.
 const REFINE_BELOW: f64 = 1e-4;
+
+/// Restarts of near misses per knot: a restart is made while each attempt
+/// ends closer to feasible than every attempt before it (truck-jump's knot
+/// 13 went 5.7e-5 → 8.5e-8 in its first restart, on the iteration limit).
+const MAX_RESTARTS: usize = 3;
 
 /// Default polish settings: tight tolerances; the iteration limit, not the
 /// (generous, safety-only) time limit, ends an attempt, so the same iterate
@@ -83,6 +88,7 @@ fn guess(admm: &AdmmOutcome, t: usize) -> KnotState {
 fn reference<'a>(s: &'a Scenario, world: &'a World, admm: &AdmmOutcome) -> NlpBuilder<'a> {
     let mut nb = NlpBuilder::new(s, world);
     nb.coupled = true;
+    nb.friction_pyramid = true;
     for (t, modes) in admm.modes.iter().enumerate() {
         nb.add_knot(t, modes, &guess(admm, t));
     }
@@ -163,9 +169,10 @@ pub fn polish(
         attempts.push((from_lp.clone(), from_lp));
         let mut best: Option<(f64, KnotState, NlpStatus)> = None;
         let mut attempts = std::collections::VecDeque::from(attempts);
-        let mut refined = false;
+        let mut restarts = 0;
         while let Some((start, target)) = attempts.pop_front() {
             let mut nb = NlpBuilder::new(s, world);
+            nb.friction_pyramid = true;
             let k = nb.add_knot(t, modes, &start);
             nb.hold_box_and_forces(k, &g);
             if t > 0 {
@@ -206,13 +213,15 @@ pub fn polish(
             }
             let mut st = kv.read(&sol.x);
             st.box_velocity = g.box_velocity.clone();
-            // A near miss (an `Acceptable` stop, a failed line search close
-            // to the end) usually finishes when restarted from where it stopped.
-            if worst > TOLERANCE && worst <= REFINE_BELOW && !refined {
-                refined = true;
+            // A near miss (an `Acceptable` stop, a failed line search or the
+            // iteration limit close to the end) usually finishes when
+            // restarted from where it stopped, as long as it keeps improving.
+            let improved = best.as_ref().is_none_or(|b| worst < b.0);
+            if worst > TOLERANCE && worst <= REFINE_BELOW && improved && restarts < MAX_RESTARTS {
+                restarts += 1;
                 attempts.push_front((st.clone(), target));
             }
-            if best.as_ref().is_none_or(|b| worst < b.0) {
+            if improved {
                 best = Some((worst, st, sol.status.clone()));
             }
             if worst <= TOLERANCE {

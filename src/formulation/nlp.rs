@@ -252,6 +252,12 @@ pub struct NlpBuilder<'a> {
     /// Set when knots are coupled by dynamics (polish): a box resting at two
     /// consecutive knots then gets its floor equation only once.
     pub coupled: bool,
+    /// Adds the outer pyramid |f_x|, |f_y| ≤ μ f_z of every standing leg's
+    /// friction cone (polish). Redundant, but linear: a tiny force off its
+    /// cone (f_z ≈ 0) then shows by its size in N, the checker's measure,
+    /// not by its square, which the solver's tolerance let through
+    /// (truck-jump: 2e-5 N across, 1e-10 N down).
+    pub friction_pyramid: bool,
     prev_box_modes: Option<Vec<BoxMode>>,
 }
 
@@ -269,6 +275,7 @@ impl<'a> NlpBuilder<'a> {
             knots: Vec::new(),
             proximal: 1e-6,
             coupled: false,
+            friction_pyramid: false,
             prev_box_modes: None,
         }
     }
@@ -689,6 +696,15 @@ impl<'a> NlpBuilder<'a> {
                         let cone = Expr::product(f[0], f[0], 1.0) + Expr::product(f[1], f[1], 1.0)
                             - Expr::product(f[2], f[2], mu * mu);
                         self.model.le(cone, fam(Family::Forces));
+                        if self.friction_pyramid {
+                            for k in 0..2 {
+                                let side = Expr::from(f[k]);
+                                let down = Expr::from(f[2]) * mu;
+                                self.model
+                                    .le(side.clone() - down.clone(), fam(Family::Forces));
+                                self.model.le(-side - down, fam(Family::Forces));
+                            }
+                        }
                         let pf = vec3(kv.points[fu][fe.frame()]);
                         let pb = vec3(kv.box_position[b]);
                         let r = [

@@ -19,6 +19,7 @@ mod logic_rules;
 mod motion;
 mod mujoco;
 mod outputs;
+mod paper_plans;
 mod paper_scenarios;
 mod precheck;
 mod scenario_input;

@@ -1,0 +1,161 @@
+//! The paper's 4-unit scenarios end to end, from the plans `limms plan NAME`
+//! wrote (`tests/fixtures/NAME.plan.json`; how to regenerate them:
+//! tests/fixtures/README.md). Planning one takes 5–20 minutes on 2 cores,
+//! too long for the suite, so the planner's part is tested on the first MIP
+//! solution (`paper_scenarios.rs`) and the end result here: each fixture is
+//! the built-in scenario as it is now (a changed TOML fails the test until
+//! the fixture is regenerated), passes a fresh run of the independent
+//! checker at 1e-6, and shows the behaviour the paper reports.
+
+use limms::check::check_plan;
+use limms::formulation::{BoxMode, ContactKind, Target, UnitMode};
+use limms::model::{corner_offsets, Polytope};
+use limms::output::plan::Plan;
+use limms::output::read_plan;
+use limms::scenario::Scenario;
+
+/// The fixture plan of built-in scenario `name`, after asserting that it is
+/// that scenario, complete, polished to ≤ 1e-6 and passes the checker.
+fn checked_plan(name: &str) -> (Scenario, Plan) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures")
+        .join(format!("{name}.plan.json"));
+    let p = read_plan(&path).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let s = Scenario::load(name).expect("built in");
+    assert!(
+        s == p.scenario.without_flag_rules(),
+        "{name}: {} was planned for another version of the scenario; regenerate it (tests/fixtures/README.md)",
+        path.display()
+    );
+    assert!(p.complete, "{name}: an interrupted run");
+    assert!(
+        p.polish.max_violation_after <= 1e-6,
+        "{name}: polish left {:.3e}",
+        p.polish.max_violation_after
+    );
+    let report = check_plan(&p, 1e-6);
+    assert!(
+        report.passed,
+        "{name}: max violation {:.3e}: {:#?}",
+        report.max_violation, report.families
+    );
+    (s, p)
+}
+
+/// Asserts that the box ends stable, every corner inside its goal.
+fn assert_put_down_in_the_goal(name: &str, s: &Scenario, p: &Plan) {
+    let last = p.steps.last().expect("knots");
+    let b = &last.boxes[0];
+    assert_eq!(b.mode, BoxMode::Stable, "{name}: the box at the last knot");
+    let goal = Polytope::from_shape(&s.boxes[0].goal.shape).expect("goal");
+    for c in corner_offsets(s.boxes[0].size) {
+        let q = [0, 1, 2].map(|k| b.position[k] + c[k]);
+        assert!(
+            goal.contains(q, 1e-6),
+            "{name}: corner {q:?} outside the goal"
+        );
+    }
+}
+
+/// The knots at which the box is a quadruped body, after asserting that at
+/// each of them four units in leg mode are latched to four different faces
+/// as legs.
+fn four_legged_knots(name: &str, p: &Plan) -> Vec<usize> {
+    let knots: Vec<usize> = (0..p.steps.len())
+        .filter(|&t| p.steps[t].boxes[0].mode == BoxMode::QuadrupedBody)
+        .collect();
+    for &t in &knots {
+        let mut faces: Vec<usize> = p.steps[t]
+            .units
+            .iter()
+            .flat_map(|u| &u.connections)
+            .filter_map(|c| match c.to {
+                Target::BoxAnchor {
+                    box_index: 0,
+                    face,
+                    contact: ContactKind::Leg,
+                } => Some(face),
+                _ => None,
+            })
+            .collect();
+        faces.sort_unstable();
+        assert_eq!(faces, [0, 1, 2, 3], "{name} knot {t}: leg latches");
+        let modes: Vec<UnitMode> = p.steps[t].units.iter().map(|u| u.mode).collect();
+        assert!(
+            modes.iter().all(|&m| m == UnitMode::Leg),
+            "{name} knot {t}: {modes:?}"
+        );
+    }
+    knots
+}
+
+/// Units in arm mode with an arm latch on the box at knot t.
+fn arms_on_the_box(p: &Plan, t: usize) -> usize {
+    p.steps[t]
+        .units
+        .iter()
+        .filter(|u| {
+            u.mode == UnitMode::Arm
+                && u.connections.iter().any(|c| {
+                    matches!(
+                        c.to,
+                        Target::BoxAnchor {
+                            contact: ContactKind::Arm,
+                            ..
+                        }
+                    )
+                })
+        })
+        .count()
+}
+
+/// Exp. 3a: two wall-anchored arms hold the 0.5 kg box together and carry
+/// it onto the step; no legs.
+#[test]
+fn light_box_plan_lifts_the_box_with_two_arms_onto_the_step() {
+    let name = "light-box";
+    let (s, p) = checked_plan(name);
+    let dual: Vec<usize> = (0..p.steps.len())
+        .filter(|&t| {
+            p.steps[t].boxes[0].mode == BoxMode::Manipulated && arms_on_the_box(&p, t) >= 2
+        })
+        .collect();
+    assert!(!dual.is_empty(), "{name}: never two arms on the box");
+    assert!(
+        four_legged_knots(name, &p).is_empty(),
+        "{name}: the light box needs no quadruped"
+    );
+    assert_put_down_in_the_goal(name, &s, &p);
+}
+
+/// Exp. 5 setup: no anchors; four legs carry the box over flat ground for
+/// several knots into the goal.
+#[test]
+fn quadruped_walk_plan_walks_the_box_on_four_legs_into_the_goal() {
+    let name = "quadruped-walk";
+    let (s, p) = checked_plan(name);
+    let legs = four_legged_knots(name, &p);
+    assert!(legs.len() >= 3, "{name}: quadruped knots {legs:?}");
+    assert_put_down_in_the_goal(name, &s, &p);
+}
+
+/// Exp. 2: a wall-anchored arm holds the box first (it stands against the
+/// front wall, where no quadruped can form); later four legs carry it out
+/// of the truck and down to the goal on the ground.
+#[test]
+fn truck_jump_plan_lifts_with_an_arm_then_climbs_down_on_four_legs() {
+    let name = "truck-jump";
+    let (s, p) = checked_plan(name);
+    let arm = (0..p.steps.len())
+        .find(|&t| p.steps[t].boxes[0].mode == BoxMode::Manipulated && arms_on_the_box(&p, t) > 0)
+        .unwrap_or_else(|| panic!("{name}: no arm ever holds the box"));
+    let legs = four_legged_knots(name, &p);
+    assert!(
+        legs.iter().any(|&t| t > arm),
+        "{name}: no quadruped knot after the arm at knot {arm}: {legs:?}"
+    );
+    // Down from the bed (box centre 0.55 m) to the ground (0.15 m).
+    let z = |t: usize| p.steps[t].boxes[0].position[2];
+    assert!(z(0) > 0.5 && z(p.steps.len() - 1) < 0.2, "{name}: heights");
+    assert_put_down_in_the_goal(name, &s, &p);
+}
