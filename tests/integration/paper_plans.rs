@@ -139,6 +139,22 @@ fn quadruped_walk_plan_walks_the_box_on_four_legs_into_the_goal() {
     assert_put_down_in_the_goal(name, &s, &p);
 }
 
+/// Exp. 3b: 68.7 N is more than two anchored arms give (40 N), so four legs
+/// carry the 7 kg box as a quadruped body up onto the step.
+#[test]
+fn heavy_box_plan_climbs_the_step_on_four_legs() {
+    let name = "heavy-box";
+    let (s, p) = checked_plan(name);
+    let legs = four_legged_knots(name, &p);
+    assert!(!legs.is_empty(), "{name}: no quadruped knot");
+    // The legs lift it: the box rises from the floor to the ledge only
+    // while it is a quadruped body (or just after, in flight).
+    let z = |t: usize| p.steps[t].boxes[0].position[2];
+    let last = p.steps.len() - 1;
+    assert!(z(last) > z(0) + 0.3, "{name}: the box did not climb");
+    assert_put_down_in_the_goal(name, &s, &p);
+}
+
 /// Exp. 2: a wall-anchored arm holds the box first (it stands against the
 /// front wall, where no quadruped can form); later four legs carry it out
 /// of the truck and down to the goal on the ground.
