@@ -52,8 +52,9 @@ const REFINE_BELOW: f64 = 1e-4;
 
 /// Restarts of near misses per knot: a restart is made while each attempt
 /// ends closer to feasible than every attempt before it (truck-jump's knot
-/// 13 went 5.7e-5 → 8.5e-8 in its first restart, on the iteration limit).
-const MAX_RESTARTS: usize = 3;
+/// 13 went 5.7e-5 → 8.5e-8 in its first restart, on the iteration limit;
+/// wide-truck's knot 4 went 9.7e-5 → 6.6e-6 → 2.3e-6 → 4.6e-8 in three).
+const MAX_RESTARTS: usize = 5;
 
 /// Default polish settings: tight tolerances; the iteration limit, not the
 /// (generous, safety-only) time limit, ends an attempt, so the same iterate
