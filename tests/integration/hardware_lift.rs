@@ -5,9 +5,8 @@
 //! Run through the CLI (`limms plan`, `limms check`, `limms export`) and
 //! checked on plan.json and the exported trajectory.
 
-use crate::common::{limms, temp_dir};
+use crate::common::{assert_box_inside_goal, limms, temp_dir};
 use limms::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
-use limms::model::{corner_offsets, Polytope};
 use limms::output::plan::{Connection, Plan};
 
 /// The knots, in order, at which unit 0 holds a connection matching `pred`.
@@ -51,11 +50,7 @@ fn the_unit_mounts_by_its_base_then_latches_the_wall_and_lifts_the_box() {
     // least 0.15 m above its start.
     let s = &p.scenario;
     let last = p.steps.last().unwrap();
-    let goal = Polytope::from_shape(&s.boxes[0].goal.shape).unwrap();
-    for c in corner_offsets(s.boxes[0].size) {
-        let q = [0, 1, 2].map(|k| last.boxes[0].position[k] + c[k]);
-        assert!(goal.contains(q, 1e-6), "corner {q:?} outside the goal");
-    }
+    assert_box_inside_goal(s, last.boxes[0].position, "hardware-lift");
     let rise = last.boxes[0].position[2] - s.boxes[0].start[2];
     assert!(rise >= 0.15 - 1e-6, "lifted by {rise} m");
 

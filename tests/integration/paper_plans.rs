@@ -9,7 +9,6 @@
 
 use limms::check::check_plan;
 use limms::formulation::{BoxMode, ContactKind, Target, UnitMode};
-use limms::model::{corner_offsets, Polytope};
 use limms::output::plan::Plan;
 use limms::output::read_plan;
 use limms::scenario::Scenario;
@@ -47,14 +46,7 @@ fn assert_put_down_in_the_goal(name: &str, s: &Scenario, p: &Plan) {
     let last = p.steps.last().expect("knots");
     let b = &last.boxes[0];
     assert_eq!(b.mode, BoxMode::Stable, "{name}: the box at the last knot");
-    let goal = Polytope::from_shape(&s.boxes[0].goal.shape).expect("goal");
-    for c in corner_offsets(s.boxes[0].size) {
-        let q = [0, 1, 2].map(|k| b.position[k] + c[k]);
-        assert!(
-            goal.contains(q, 1e-6),
-            "{name}: corner {q:?} outside the goal"
-        );
-    }
+    crate::common::assert_box_inside_goal(s, b.position, name);
 }
 
 /// The knots at which the box is a quadruped body, after asserting that at

@@ -6,7 +6,6 @@ use std::sync::atomic::AtomicBool;
 
 use limms::check::check_plan;
 use limms::formulation::BoxMode;
-use limms::model::{corner_offsets, Polytope};
 use limms::planner::{plan, PlanSettings};
 use limms::progress::Progress;
 use limms::scenario::Scenario;
@@ -46,11 +45,7 @@ fn throwing_releases_the_box_in_flight_into_the_goal_beyond_reach() {
     let last = boxes.len() - 1;
     // Lands in the goal, at rest.
     assert_eq!(boxes[last].mode, BoxMode::Stable);
-    let goal = Polytope::from_shape(&s.boxes[0].goal.shape).unwrap();
-    for c in corner_offsets(s.boxes[0].size) {
-        let q = [0, 1, 2].map(|k| boxes[last].position[k] + c[k]);
-        assert!(goal.contains(q, 1e-6), "corner {q:?} outside the goal");
-    }
+    crate::common::assert_box_inside_goal(&s, boxes[last].position, "throwing");
     // The goal lies beyond the unit's reach from its anchor.
     let anchor = s.anchors[0].position;
     let reach = limms::model::chain_length(&s.robot) + (3.0f64).sqrt() * 0.15;
