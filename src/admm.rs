@@ -153,6 +153,7 @@ impl Default for AdmmSettings {
                 tolerance: 1e-6,
                 constraint_tolerance: 1e-8,
                 restoration: true,
+                warm_start: false,
                 log: false,
             },
         }

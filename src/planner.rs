@@ -24,7 +24,8 @@ use crate::Result;
 pub struct PlanSettings {
     /// ADMM settings (15 iterations, ρ = 1.3, W⁰ = 1, tolerance 1 mm).
     pub admm: AdmmSettings,
-    /// Polish NLP settings (60 s, tolerance 1e-8).
+    /// Polish NLP settings ([`crate::polish::default_settings`]: 300
+    /// iterations, 300 s safety limit, tolerances 1e-9).
     pub polish: NlpSettings,
     /// MIP solver (default HiGHS).
     pub mip_solver: MipSolverChoice,

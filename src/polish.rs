@@ -43,8 +43,10 @@ pub struct PolishOutcome {
     pub size: (usize, usize, usize),
 }
 
-/// Largest violation a polished knot may keep (well inside the checker's 1e-6).
-const TOLERANCE: f64 = 1e-8;
+/// Largest violation a polished knot may keep: ten times inside the
+/// checker's 1e-6. (At 1e-8, wide-truck's knot 2 failed at 1.16e-8 after
+/// two restarts, ripopt stopping `Acceptable` each time.)
+const TOLERANCE: f64 = 1e-7;
 
 /// A knot attempt that ends this close to feasible is restarted from its own
 /// result before the next kind of attempt.
@@ -69,8 +71,17 @@ pub fn default_settings() -> NlpSettings {
         tolerance: 1e-9,
         constraint_tolerance: 1e-9,
         restoration: false,
+        warm_start: false,
         log: false,
     }
+}
+
+/// One polish attempt at a knot: where the solver starts, which poses the
+/// objective tracks, and whether the start is a near solution (a restart).
+struct Attempt {
+    start: KnotState,
+    target: KnotState,
+    warm: bool,
 }
 
 /// The ADMM iterate's guess of knot t: unit poses from the NLPs, box states,
@@ -153,25 +164,39 @@ pub fn polish(
         // Attempts: from the ADMM pose; then, when that fails (typically a
         // speed limit to the knot before), from the previous knot's polished
         // pose, tracking the ADMM pose and then the previous pose.
-        let mut attempts = vec![(g.clone(), g.clone())];
+        let cold = |start: KnotState, target: KnotState| Attempt {
+            start,
+            target,
+            warm: false,
+        };
+        let mut attempts = vec![cold(g.clone(), g.clone())];
         if t > 0 {
             let mut from_prev = g.clone();
             let prev = &states[t - 1];
             from_prev.points = prev.points.clone();
             from_prev.axes = prev.axes.clone();
             from_prev.bends = prev.bends.clone();
-            attempts.push((from_prev.clone(), g.clone()));
-            attempts.push((from_prev.clone(), from_prev));
+            attempts.push(cold(from_prev.clone(), g.clone()));
+            attempts.push(cold(from_prev.clone(), from_prev));
         }
         // Last resort: the LP's own (relaxed-kinematics) points as start and target.
         let mut from_lp = admm.mip_states[t].clone();
         from_lp.box_velocity = g.box_velocity.clone();
         from_lp.planes = g.planes.clone();
-        attempts.push((from_lp.clone(), from_lp));
+        attempts.push(cold(from_lp.clone(), from_lp));
         let mut best: Option<(f64, KnotState, NlpStatus)> = None;
         let mut attempts = std::collections::VecDeque::from(attempts);
         let mut restarts = 0;
-        while let Some((start, target)) = attempts.pop_front() {
+        let warm_settings = NlpSettings {
+            warm_start: true,
+            ..settings.clone()
+        };
+        while let Some(Attempt {
+            start,
+            target,
+            warm,
+        }) = attempts.pop_front()
+        {
             let mut nb = NlpBuilder::new(s, world);
             nb.friction_pyramid = true;
             let k = nb.add_knot(t, modes, &start);
@@ -195,7 +220,7 @@ pub fn polish(
             }
             nb.add_proximal();
             let compiled = CompiledNlp::new(&nb.model);
-            let sol = backend.solve(&compiled, settings);
+            let sol = backend.solve(&compiled, if warm { &warm_settings } else { settings });
             iterations += sol.iterations;
             time_limits += usize::from(sol.status == NlpStatus::TimeLimit);
             let per_family = violations(&nb.model, &sol.x);
@@ -205,7 +230,8 @@ pub fn polish(
                 .fold((0, 0.0), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
             if std::env::var("LIMMS_DEBUG").is_ok() {
                 eprintln!(
-                    "polish knot {t}: {:?} it {} {:.2}s worst {worst:.2e} ({:?})",
+                    "polish knot {t}{}: {:?} it {} {:.2}s worst {worst:.2e} ({:?})",
+                    if warm { " (warm)" } else { "" },
                     sol.status,
                     sol.iterations,
                     sol.seconds,
@@ -217,10 +243,21 @@ pub fn polish(
             // A near miss (an `Acceptable` stop, a failed line search or the
             // iteration limit close to the end) usually finishes when
             // restarted from where it stopped, as long as it keeps improving.
+            // The restart is warm (it stays near the point); when a warm
+            // restart does not improve, the same point is restarted cold.
             let improved = best.as_ref().is_none_or(|b| worst < b.0);
-            if worst > TOLERANCE && worst <= REFINE_BELOW && improved && restarts < MAX_RESTARTS {
-                restarts += 1;
-                attempts.push_front((st.clone(), target));
+            if worst > TOLERANCE && restarts < MAX_RESTARTS {
+                if worst <= REFINE_BELOW && improved {
+                    restarts += 1;
+                    attempts.push_front(Attempt {
+                        start: st.clone(),
+                        target,
+                        warm: true,
+                    });
+                } else if warm {
+                    restarts += 1;
+                    attempts.push_front(cold(start, target));
+                }
             }
             if improved {
                 best = Some((worst, st, sol.status.clone()));

@@ -152,6 +152,11 @@ pub struct NlpSettings {
     /// fails (default true). Off, a failed line search ends the solve, so
     /// the caller can restart from the point reached instead.
     pub restoration: bool,
+    /// The initial point is close to a solution, e.g. a restart from where
+    /// the last solve stopped (default false). On, the solver starts with a
+    /// small barrier parameter (1e-6 instead of 0.1) and moves the start
+    /// only 1e-8 off its bounds (instead of 1e-2), so it stays near the point.
+    pub warm_start: bool,
     /// Print the solver log.
     pub log: bool,
 }
@@ -164,6 +169,7 @@ impl Default for NlpSettings {
             tolerance: 1e-8,
             constraint_tolerance: 1e-9,
             restoration: true,
+            warm_start: false,
             log: false,
         }
     }

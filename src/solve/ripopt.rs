@@ -79,8 +79,20 @@ impl NlpBackend for Ripopt {
                 seconds: 0.0,
             };
         }
+        // A warm start keeps the barrier small and the start where it is
+        // (ripopt's defaults, 0.1 and 1e-2, recentre it first).
+        let (mu_init, push) = if s.warm_start {
+            (1e-6, 1e-8)
+        } else {
+            (0.1, 1e-2)
+        };
         let options = ripopt::SolverOptions {
             tol: s.tolerance,
+            mu_init,
+            bound_push: push,
+            bound_frac: push,
+            slack_bound_push: push,
+            slack_bound_frac: push,
             constr_viol_tol: s.constraint_tolerance,
             max_iter: s.max_iterations,
             max_wall_time: s.time_limit,
@@ -115,5 +127,47 @@ impl NlpBackend for Ripopt {
             iterations: r.iterations,
             seconds: clock.elapsed().as_secs_f64(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solve::{Expr, NlpModel};
+
+    /// min (x − 2)² + (y + 1)² over x ∈ [0, 1], x·y ≥ −0.8: the bound x ≤ 1
+    /// is active at the solution (1, −0.8), started from `start`.
+    fn problem(start: [f64; 2]) -> CompiledNlp {
+        let mut m = NlpModel::default();
+        let x = m.var(0.0, 1.0, start[0]);
+        let y = m.var(-5.0, 5.0, start[1]);
+        m.ge(Expr::product(x, y, 1.0) + 0.8, 0);
+        m.minimize(Expr::product(x, x, 1.0) - 4.0 * x + Expr::product(y, y, 1.0) + 2.0 * y + 5.0);
+        CompiledNlp::new(&m)
+    }
+
+    #[test]
+    fn warm_start_from_a_solution_stays_there_in_fewer_iterations() {
+        let cold = NlpSettings::default();
+        let first = Ripopt.solve(&problem([0.5, 0.0]), &cold);
+        assert_eq!(first.status, NlpStatus::Optimal);
+        assert!((first.x[0] - 1.0).abs() < 1e-7 && (first.x[1] + 0.8).abs() < 1e-7);
+        let at = [first.x[0], first.x[1]];
+        let again_cold = Ripopt.solve(&problem(at), &cold);
+        let warm = NlpSettings {
+            warm_start: true,
+            ..NlpSettings::default()
+        };
+        let again_warm = Ripopt.solve(&problem(at), &warm);
+        assert_eq!(again_warm.status, NlpStatus::Optimal);
+        for i in 0..2 {
+            assert!((again_warm.x[i] - at[i]).abs() < 1e-7, "{:?}", again_warm.x);
+        }
+        assert!(
+            again_warm.iterations < again_cold.iterations,
+            "warm {} vs cold {} iterations from the solution",
+            again_warm.iterations,
+            again_cold.iterations
+        );
     }
 }

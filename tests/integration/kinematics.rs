@@ -865,16 +865,14 @@ fn latched_arm_jacobian_has_full_row_rank_with_parallel_ends() {
 /// Every family: `jacobian_rank` keeps only their equality rows.
 const ALL_EQUALITIES: [Family; 10] = Family::ALL;
 
-#[test]
-fn quadruped_knot_equalities_have_full_row_rank() {
-    // Four legs, one per side face, each the same leg turned about the
-    // vertical through the box centre. A leg stands on its base (the foot,
-    // on the floor z = 0), rises along +z and bends by 0.3, 0.5, 0.4 and
-    // π/2 − 1.2 rad (net 90°) about z = n × (+z) so that its tip link runs
-    // along −n into the face anchor p_B + 0.15·n. With D = frame 7 − frame 0
-    // the box centre is at height D_z and the foot at p_B + 0.15·n − D.
-    let s = scenario(4, DEFAULT_AXES);
-    let w = World::new(&s);
+/// Four legs, one per side face, each the same leg turned about the
+/// vertical through the box centre. A leg stands on its base (the foot, on
+/// the floor z = 0), rises along +z and bends by 0.3, 0.5, 0.4 and
+/// π/2 − 1.2 rad (net 90°) about z = n × (+z) so that its tip link runs
+/// along −n into the face anchor p_B + 0.15·n. With D = frame 7 − frame 0
+/// the box centre is at height D_z and the foot at p_B + 0.15·n − D.
+/// Leg l latches face l (forces keyed (box 0, face l, unit l)).
+fn quadruped() -> (StepModes, Vec<Pose>, V3) {
     let up = EZ;
     let angles = [0.0, 0.3, 0.5, 0.4, std::f64::consts::FRAC_PI_2 - 1.2, 0.0];
     let normals = [EX, [-1.0, 0.0, 0.0], EY, [0.0, -1.0, 0.0]];
@@ -897,6 +895,14 @@ fn quadruped_knot_equalities_have_full_row_rank() {
     m.box_anchor = (0..4)
         .map(|l| (l, End::Tip, 0, l, ContactKind::Leg))
         .collect();
+    (m, legs, b)
+}
+
+#[test]
+fn quadruped_knot_equalities_have_full_row_rank() {
+    let s = scenario(4, DEFAULT_AXES);
+    let w = World::new(&s);
+    let (m, legs, b) = quadruped();
     let nb = knot(&s, &w, &m, &legs, b);
     let x = point(&nb, &legs, b);
     let v = violations(&nb, &x);
@@ -919,6 +925,48 @@ fn quadruped_knot_equalities_have_full_row_rank() {
         r, rows,
         "the equality rows of a quadruped knot are dependent"
     );
+}
+
+#[test]
+fn friction_pyramid_counts_a_sideways_leg_force_by_its_size() {
+    // The friction cone f_x² + f_y² ≤ μ² f_z² of a standing leg measures a
+    // force off its cone by its square; polish adds the cone's outer
+    // pyramid |f_x|, |f_y| ≤ μ f_z, which measures it in newtons, as the
+    // checker does. Leg 0 pushes 2e-5 N sideways with no normal force.
+    let s = scenario(4, DEFAULT_AXES);
+    let w = World::new(&s);
+    let (m, legs, b) = quadruped();
+    let mu = s.limits.friction;
+    let forces_violation = |pyramid: bool, f: V3| {
+        let mut nb = NlpBuilder::new(&s, &w);
+        nb.friction_pyramid = pyramid;
+        nb.add_knot(T, &m, &guess(&legs, b));
+        let mut x = point(&nb, &legs, b);
+        let fv = nb.knots[0].forces[&(0, 0, 0)];
+        for c in 0..3 {
+            x[fv[c].index()] = f[c];
+        }
+        fam(&violations(&nb, &x), Family::Forces)
+    };
+    let off_cone = [2e-5, 0.0, 0.0];
+    let cone_only = forces_violation(false, off_cone);
+    assert!(
+        (cone_only - 4e-10).abs() < 1e-15,
+        "the cone alone measures 2e-5 N as its square: {cone_only:e}"
+    );
+    let with_pyramid = forces_violation(true, off_cone);
+    assert!(
+        (with_pyramid - 2e-5).abs() < 1e-15,
+        "the pyramid measures 2e-5 N as 2e-5: {with_pyramid:e}"
+    );
+    // The pyramid is outside the cone: a force on the cone's edge, half
+    // way between the pyramid's faces, breaks neither.
+    let fz = 3.0;
+    let side = mu * fz / 2f64.sqrt();
+    for pyramid in [false, true] {
+        let v = forces_violation(pyramid, [side, -side, fz]);
+        assert!(v <= 1e-12, "pyramid {pyramid}: a force on the cone: {v:e}");
+    }
 }
 
 #[test]
