@@ -53,7 +53,8 @@ const TOLERANCE: f64 = 1e-7;
 const REFINE_BELOW: f64 = 1e-4;
 
 /// Restarts of near misses per knot: a restart is made while each attempt
-/// ends closer to feasible than every attempt before it (truck-jump's knot
+/// ends closer to feasible than every attempt before it, and a warm restart
+/// that did not is repeated cold; both count (truck-jump's knot
 /// 13 went 5.7e-5 → 8.5e-8 in its first restart, on the iteration limit;
 /// wide-truck's knot 4 went 9.7e-5 → 6.6e-6 → 2.3e-6 → 4.6e-8 in three).
 const MAX_RESTARTS: usize = 5;

@@ -79,20 +79,8 @@ impl NlpBackend for Ripopt {
                 seconds: 0.0,
             };
         }
-        // A warm start keeps the barrier small and the start where it is
-        // (ripopt's defaults, 0.1 and 1e-2, recentre it first).
-        let (mu_init, push) = if s.warm_start {
-            (1e-6, 1e-8)
-        } else {
-            (0.1, 1e-2)
-        };
-        let options = ripopt::SolverOptions {
+        let mut options = ripopt::SolverOptions {
             tol: s.tolerance,
-            mu_init,
-            bound_push: push,
-            bound_frac: push,
-            slack_bound_push: push,
-            slack_bound_frac: push,
             constr_viol_tol: s.constraint_tolerance,
             max_iter: s.max_iterations,
             max_wall_time: s.time_limit,
@@ -104,6 +92,15 @@ impl NlpBackend for Ripopt {
             },
             ..ripopt::SolverOptions::default()
         };
+        // A warm start keeps the barrier small and the start where it is
+        // (ripopt's defaults, μ₀ = 0.1 and bound push 1e-2, recentre it first).
+        if s.warm_start {
+            options.mu_init = 1e-6;
+            options.bound_push = 1e-8;
+            options.bound_frac = 1e-8;
+            options.slack_bound_push = 1e-8;
+            options.slack_bound_frac = 1e-8;
+        }
 
         let r = ripopt::solve(&Problem(problem), &options);
         use ripopt::SolveStatus as S;
