@@ -61,8 +61,24 @@ pub struct AdmmSettings {
     /// When the MIP step may change the modes (default
     /// [`ModeSearch::WhenStalled`] with 10 %).
     pub mode_search: ModeSearch,
-    /// NLP settings of every per-knot solve.
+    /// NLP settings of every per-knot solve (a whole-horizon solve gets
+    /// T times the time limit and the same iteration limit).
     pub nlp: NlpSettings,
+    /// How the NLP step is split (default [`NlpSplit::PerKnot`]).
+    pub nlp_split: NlpSplit,
+}
+
+/// How the NLP step of an ADMM iteration is solved. Without couplings
+/// between knots on the NLP side the two give the same problem; they differ
+/// in cost and in what one solver status covers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum NlpSplit {
+    /// One NLP per knot, solved in parallel (DESIGN.md's decomposition).
+    #[default]
+    PerKnot,
+    /// One NLP over the whole horizon, as in the paper: its status is every
+    /// knot's status.
+    WholeHorizon,
 }
 
 /// Relax-and-fix for the first MIP solution ([`crate::solve::relax_fix`]):
@@ -156,6 +172,7 @@ impl Default for AdmmSettings {
                 warm_start: false,
                 log: false,
             },
+            nlp_split: NlpSplit::PerKnot,
         }
     }
 }
@@ -429,34 +446,45 @@ fn rotation_residuals(mip: &MipFormulation, s: &Scenario, x: &[f64], states: &[K
     Stat::of(&out)
 }
 
-/// Builds and solves the NLP of knot `t`; returns the state and whether it converged.
+/// One NLP solve of the NLP step: per knot its state and the solve's status
+/// (after the violation check), and whether the solve ended on its time limit.
+struct KnotsSolved {
+    knots: Vec<(KnotState, NlpStatus)>,
+    timed_out: bool,
+}
+
+/// Builds and solves one NLP over `knots` (one knot, or the whole horizon),
+/// each with its `modes`, warm start `guesses` and consensus `targets`
+/// (all indexed by knot t); returns each knot's result.
 #[allow(clippy::too_many_arguments)]
-fn solve_knot(
+fn solve_knots(
     s: &Scenario,
     world: &World,
-    t: usize,
-    modes: &StepModes,
-    guess: &KnotState,
-    targets: &[(Quantity, usize, f64, f64)],
+    knots: &[usize],
+    modes: &[StepModes],
+    guesses: &[KnotState],
+    targets: &[Vec<(Quantity, usize, f64, f64)>],
     backend: &dyn NlpBackend,
     settings: &NlpSettings,
-) -> (KnotState, NlpStatus, bool) {
+) -> KnotsSolved {
     let mut nb = NlpBuilder::new(s, world);
-    let idx = nb.add_knot(t, modes, guess);
-    let kv = nb.knots[idx].clone();
-    for &(q, k, target, weight) in targets {
-        let var = match q {
-            Quantity::BoxPosition(b) => Some(kv.box_position[b][k]),
-            Quantity::Point(l, j) => Some(kv.points[l][j][k]),
-            Quantity::Force(b, f) => kv
-                .forces
-                .iter()
-                .find(|((fb, fs, _), _)| *fb == b && *fs == f)
-                .map(|(_, v)| v[k]),
-            Quantity::LatchMoment(b, f) => kv.latch_moments.get(&(b, f)).map(|v| v[k]),
-        };
-        if let Some(v) = var {
-            nb.track(v, target, weight);
+    for &t in knots {
+        let idx = nb.add_knot(t, &modes[t], &guesses[t]);
+        let kv = nb.knots[idx].clone();
+        for &(q, k, target, weight) in &targets[t] {
+            let var = match q {
+                Quantity::BoxPosition(b) => Some(kv.box_position[b][k]),
+                Quantity::Point(l, j) => Some(kv.points[l][j][k]),
+                Quantity::Force(b, f) => kv
+                    .forces
+                    .iter()
+                    .find(|((fb, fs, _), _)| *fb == b && *fs == f)
+                    .map(|(_, v)| v[k]),
+                Quantity::LatchMoment(b, f) => kv.latch_moments.get(&(b, f)).map(|v| v[k]),
+            };
+            if let Some(v) = var {
+                nb.track(v, target, weight);
+            }
         }
     }
     nb.add_proximal();
@@ -469,18 +497,23 @@ fn solve_knot(
     );
     let worst = v.iter().cloned().fold(0.0, f64::max);
     if std::env::var("LIMMS_DEBUG").is_ok() {
+        let label = match knots {
+            [t] => format!("knot {t}"),
+            _ => format!("knots {}-{}", knots[0], knots[knots.len() - 1]),
+        };
+        let (t0, m) = (knots[0], &modes[knots[0]]);
         eprintln!(
-            "knot {t}: {:?} it {} {:.2}s n={} m={} viol {:?} modes {:?} {:?} wall {:?} box {:?}",
+            "{label}: {:?} it {} {:.2}s n={} m={} viol {:?} modes@{t0} {:?} {:?} wall {:?} box {:?}",
             sol.status,
             sol.iterations,
             sol.seconds,
             compiled.num_variables(),
             compiled.num_constraints(),
             v.iter().map(|x| format!("{x:.1e}")).collect::<Vec<_>>(),
-            modes.unit_modes,
-            modes.box_modes,
-            modes.wall,
-            modes.box_anchor
+            m.unit_modes,
+            m.box_modes,
+            m.wall,
+            m.box_anchor
         );
     }
     // A point that satisfies every constraint is usable whatever the status
@@ -491,7 +524,14 @@ fn solve_knot(
     } else {
         sol.status
     };
-    (kv.read(&sol.x), status, timed_out)
+    KnotsSolved {
+        knots: nb
+            .knots
+            .iter()
+            .map(|kv| (kv.read(&sol.x), status.clone()))
+            .collect(),
+        timed_out,
+    }
 }
 
 /// The continuous part with the modes held: with every binary fixed the MIP
@@ -834,25 +874,46 @@ pub fn run(
             let target = (e.scale * x[e.mip.index()] + dual[i]) / e.scale;
             targets[e.t].push((e.what, e.k, target, w_nlp * e.scale * e.scale));
         }
-        let results: Vec<(KnotState, NlpStatus, bool)> = (0..mip.horizon)
-            .into_par_iter()
-            .map(|t| {
-                solve_knot(
+        let solves: Vec<KnotsSolved> = match settings.nlp_split {
+            NlpSplit::PerKnot => (0..mip.horizon)
+                .into_par_iter()
+                .map(|t| {
+                    solve_knots(
+                        s,
+                        world,
+                        &[t],
+                        &modes,
+                        &guesses,
+                        &targets,
+                        nlp_backend,
+                        &settings.nlp,
+                    )
+                })
+                .collect(),
+            NlpSplit::WholeHorizon => {
+                let whole = NlpSettings {
+                    time_limit: settings.nlp.time_limit * mip.horizon as f64,
+                    ..settings.nlp.clone()
+                };
+                let all: Vec<usize> = (0..mip.horizon).collect();
+                vec![solve_knots(
                     s,
                     world,
-                    t,
-                    &modes[t],
-                    &guesses[t],
-                    &targets[t],
+                    &all,
+                    &modes,
+                    &guesses,
+                    &targets,
                     nlp_backend,
-                    &settings.nlp,
-                )
-            })
-            .collect();
+                    &whole,
+                )]
+            }
+        };
+        let nlp_time_limits = solves.iter().filter(|r| r.timed_out).count();
+        let results: Vec<(KnotState, NlpStatus)> =
+            solves.into_iter().flat_map(|r| r.knots).collect();
         let nlp_seconds = clock.elapsed().as_secs_f64();
         nlp_total += nlp_seconds;
         let failures = results.iter().filter(|r| !r.1.converged()).count();
-        let nlp_time_limits = results.iter().filter(|r| r.2).count();
         infeasible_knot = results.iter().any(|r| r.1 == NlpStatus::Infeasible);
         let results_status: Vec<String> = results.iter().map(|r| format!("{:?}", r.1)).collect();
         states = results.into_iter().map(|r| r.0).collect();

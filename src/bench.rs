@@ -11,7 +11,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use serde::Serialize;
 
-use crate::admm::ModeSearch;
+use crate::admm::{ModeSearch, NlpSplit};
 use crate::compare::{outcome, VariantStatus};
 use crate::output::plan::TimeLimitsHit;
 use crate::planner::{plan, PlanSettings};
@@ -25,11 +25,11 @@ pub enum BenchConfig {
     /// The settings given (by default limms's: team-grown seed, warm
     /// starts, modes held while the residual falls).
     Limms,
-    /// Closer to the paper's runs: the MIP searches modes in every
-    /// iteration, from scratch (no warm start, no smaller-team seed,
-    /// no relax-and-fix).
-    /// It keeps limms's per-knot NLPs and MIP encoding: the paper's single
-    /// whole-horizon NLP and its unreduced MIP are not built.
+    /// The paper's runs: the MIP searches modes in every iteration, from
+    /// scratch (no warm start, no smaller-team seed, no relax-and-fix), and
+    /// the NLP step is one NLP over the whole horizon
+    /// ([`NlpSplit::WholeHorizon`]). It keeps limms's MIP encoding (one
+    /// binary per possible connection, geometry-derived big-M).
     Paper,
 }
 
@@ -50,6 +50,7 @@ impl BenchConfig {
             s.admm.warm_start = false;
             s.admm.grow_team = false;
             s.admm.relax_and_fix = None;
+            s.admm.nlp_split = NlpSplit::WholeHorizon;
         }
         s
     }

@@ -95,7 +95,7 @@ enum Command {
         #[arg(long, default_value_t = 1)]
         repeat: usize,
         /// Also run this configuration and print paper / limms time ratios.
-        #[arg(long, value_enum)]
+        #[arg(long, value_enum, conflicts_with = "config")]
         compare: Option<CompareArg>,
         /// Instead of scenarios, plan the family of scenarios/scaling.toml at
         /// growing horizon T (10, 15, 20, 30; 1 unit) or unit count L (1, 2,
@@ -206,6 +206,12 @@ struct SettingsArgs {
     /// or in every iteration as in the paper.
     #[arg(long, value_enum, default_value_t = ModesArg::WhenStalled)]
     modes: ModesArg,
+    /// Solver configuration: limms's, or the paper's (the MIP searches
+    /// modes in every iteration from scratch, with no smaller-team seed and
+    /// no relax-and-fix, and the NLP step is one NLP over the whole
+    /// horizon); applied after the flags above.
+    #[arg(long, value_enum, default_value_t = ConfigArg::Limms)]
+    config: ConfigArg,
 }
 
 /// Settings of the gait refinement (`limms refine-gait`, `limms plan --refine-gait`).
@@ -285,7 +291,10 @@ impl SettingsArgs {
             MipArg::Cbc => MipSolverChoice::Cbc,
             MipArg::Highs => MipSolverChoice::Highs,
         };
-        Ok(settings)
+        Ok(match self.config {
+            ConfigArg::Limms => settings,
+            ConfigArg::Paper => BenchConfig::Paper.settings(&settings),
+        })
     }
 }
 
@@ -312,6 +321,12 @@ enum CompareArg {
 enum ScalingArg {
     Horizon,
     Units,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum ConfigArg {
+    Limms,
+    Paper,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -650,11 +665,15 @@ fn run_bench(
         names.to_vec()
     };
     let scenarios: Result<Vec<Scenario>, Error> = names.iter().map(|n| Scenario::load(n)).collect();
+    let config = settings.config;
     let (scenarios, settings) = match (scenarios, settings.plan_settings()) {
         (Ok(s), Ok(p)) => (s, p),
         (Err(e), _) | (_, Err(e)) => return fail(e),
     };
-    let mut configs = vec![BenchConfig::Limms];
+    let mut configs = vec![match config {
+        ConfigArg::Limms => BenchConfig::Limms,
+        ConfigArg::Paper => BenchConfig::Paper,
+    }];
     if let Some(CompareArg::Paper) = compare {
         configs.push(BenchConfig::Paper);
     }

@@ -73,6 +73,73 @@ fn bench_prints_the_table_and_writes_the_json_report() {
     );
 }
 
+/// `--compare paper` runs the scenario in both configurations, prints the
+/// time ratio, and the paper's configuration solves one NLP over the whole
+/// horizon per ADMM iteration (LIMMS_DEBUG names the knots of every solve)
+/// where limms's solves one per knot.
+#[test]
+fn bench_compare_paper_runs_a_whole_horizon_nlp_beside_the_per_knot_ones() {
+    let dir = temp_dir("bench-paper");
+    let json = dir.join("bench.json");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_limms"))
+        .args([
+            "bench",
+            "tests/fixtures/scenario-logic.toml",
+            "--iterations",
+            "1",
+            "--compare",
+            "paper",
+            "--json",
+            json.to_str().unwrap(),
+        ])
+        .env("LIMMS_DEBUG", "1")
+        .output()
+        .expect("runs limms");
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let configs: Vec<&str> = report["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["config"].as_str().unwrap())
+        .collect();
+    assert_eq!(configs, ["limms", "paper"]);
+    assert!(
+        stdout.contains("logic-seed: paper / limms total time = "),
+        "{stdout}"
+    );
+    // The limms run's log comes first: three per-knot NLPs (3 knots, 1
+    // iteration), then the paper run's one NLP over knots 0-2.
+    let lines: Vec<&str> = stderr.lines().collect();
+    let per_knot: Vec<usize> = (0..lines.len())
+        .filter(|&i| lines[i].starts_with("knot "))
+        .collect();
+    let whole: Vec<usize> = (0..lines.len())
+        .filter(|&i| lines[i].starts_with("knots "))
+        .collect();
+    assert_eq!(per_knot.len(), 3, "{stderr}");
+    assert_eq!(whole.len(), 1, "{stderr}");
+    assert!(lines[whole[0]].starts_with("knots 0-2: "), "{stderr}");
+    assert!(per_knot.iter().all(|&i| i < whole[0]), "{stderr}");
+    // `--config paper` is the configuration of the whole bench, so it cannot
+    // be compared with itself.
+    let (code, _, stderr) = limms(&[
+        "bench",
+        "throwing",
+        "--config",
+        "paper",
+        "--compare",
+        "paper",
+    ]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("--config"), "{stderr}");
+}
+
 #[test]
 fn bench_rejects_zero_repeats_and_unknown_scenarios() {
     let (code, _, stderr) = limms(&["bench", "throwing", "--repeat", "0"]);
