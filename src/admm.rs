@@ -229,11 +229,12 @@ pub struct IterationReport {
     pub mip_objective: f64,
     /// MIP wall-clock seconds.
     pub mip_seconds: f64,
-    /// Wall-clock seconds of all per-knot NLPs.
+    /// Wall-clock seconds of the NLP step.
     pub nlp_seconds: f64,
-    /// Per-knot NLPs that did not converge.
+    /// Knots whose NLP did not converge (all of them when one whole-horizon
+    /// NLP did not).
     pub nlp_failures: usize,
-    /// Per-knot NLPs stopped by their wall-clock limit (whatever point they
+    /// NLP solves stopped by their wall-clock limit (whatever point they
     /// returned): where they stop depends on the machine's speed, so a run
     /// with any is not reproducible to the digit.
     #[serde(default)]

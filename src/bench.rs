@@ -28,8 +28,7 @@ pub enum BenchConfig {
     /// The paper's runs: the MIP searches modes in every iteration, from
     /// scratch (no warm start, no smaller-team seed, no relax-and-fix), and
     /// the NLP step is one NLP over the whole horizon
-    /// ([`NlpSplit::WholeHorizon`]). It keeps limms's MIP encoding (one
-    /// binary per possible connection, geometry-derived big-M).
+    /// ([`NlpSplit::WholeHorizon`]). It keeps limms's MIP encoding.
     Paper,
 }
 
