@@ -49,8 +49,10 @@ pub struct PolishOutcome {
 const TOLERANCE: f64 = 1e-7;
 
 /// A knot attempt that ends this close to feasible is restarted from its own
-/// result before the next kind of attempt.
-const REFINE_BELOW: f64 = 1e-4;
+/// result before the next kind of attempt. (At 1e-4, heavy-box's knots that
+/// stopped at 2.3e-4, 4.0e-4 and 5.2e-4 went on to other starts; restarted
+/// warm, each finished at once, at 1e-9 to 4e-9.)
+const REFINE_BELOW: f64 = 1e-3;
 
 /// Restarts of near misses per knot: a restart is made while each attempt
 /// ends closer to feasible than every attempt before it, and a warm restart
