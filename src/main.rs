@@ -291,10 +291,7 @@ impl SettingsArgs {
             MipArg::Cbc => MipSolverChoice::Cbc,
             MipArg::Highs => MipSolverChoice::Highs,
         };
-        Ok(match self.config {
-            ConfigArg::Limms => settings,
-            ConfigArg::Paper => BenchConfig::Paper.settings(&settings),
-        })
+        Ok(self.config.bench_config().settings(&settings))
     }
 }
 
@@ -327,6 +324,16 @@ enum ScalingArg {
 enum ConfigArg {
     Limms,
     Paper,
+}
+
+impl ConfigArg {
+    /// The library's configuration of this flag value.
+    fn bench_config(self) -> BenchConfig {
+        match self {
+            ConfigArg::Limms => BenchConfig::Limms,
+            ConfigArg::Paper => BenchConfig::Paper,
+        }
+    }
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -670,10 +677,7 @@ fn run_bench(
         (Ok(s), Ok(p)) => (s, p),
         (Err(e), _) | (_, Err(e)) => return fail(e),
     };
-    let mut configs = vec![match config {
-        ConfigArg::Limms => BenchConfig::Limms,
-        ConfigArg::Paper => BenchConfig::Paper,
-    }];
+    let mut configs = vec![config.bench_config()];
     if let Some(CompareArg::Paper) = compare {
         configs.push(BenchConfig::Paper);
     }
