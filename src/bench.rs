@@ -120,7 +120,23 @@ pub struct BenchReport {
     pub rows: Vec<BenchRow>,
     /// Per scenario run in both configurations: paper total / limms total
     /// (median seconds).
-    pub ratios: Vec<(String, f64)>,
+    pub ratios: Vec<TimeRatio>,
+}
+
+/// Paper total / limms total seconds of one scenario.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TimeRatio {
+    /// Scenario name.
+    pub scenario: String,
+    /// Median paper total / median limms total.
+    pub paper_over_limms: f64,
+    /// Whether a paper run was cut by its time budget
+    /// ([`PlanSettings::time_budget`]): with the limms runs whole, the
+    /// ratio is then a lower bound.
+    pub paper_cut: bool,
+    /// Whether a limms run was cut by its time budget: the ratio then
+    /// compares unfinished runs.
+    pub limms_cut: bool,
 }
 
 /// The median of `v` (mean of the middle two for an even count).
@@ -234,6 +250,11 @@ pub fn bench(
             }
         }
         let mut totals = Vec::new();
+        let cut = |c: BenchConfig| {
+            runs[first..]
+                .iter()
+                .any(|r: &BenchRun| r.config == c && r.status == VariantStatus::TimeBudget)
+        };
         for &c in configs {
             let mine: Vec<&BenchRun> = runs[first..].iter().filter(|r| r.config == c).collect();
             let Some(head) = mine.first() else { continue };
@@ -252,7 +273,12 @@ pub fn bench(
         }
         let total = |c| totals.iter().find(|t| t.0 == c).map(|t| t.1);
         if let (Some(p), Some(l)) = (total(BenchConfig::Paper), total(BenchConfig::Limms)) {
-            ratios.push((s.name.clone(), p / l));
+            ratios.push(TimeRatio {
+                scenario: s.name.clone(),
+                paper_over_limms: p / l,
+                paper_cut: cut(BenchConfig::Paper),
+                limms_cut: cut(BenchConfig::Limms),
+            });
         }
     }
     BenchReport {
@@ -323,8 +349,21 @@ impl std::fmt::Display for BenchReport {
             .collect();
         writeln!(f, "machine: {}", self.machine)?;
         write!(f, "{}", crate::output::table::render(&header, &rows))?;
-        for (name, ratio) in &self.ratios {
-            writeln!(f, "{name}: paper / limms total time = {ratio:.2}")?;
+        for r in &self.ratios {
+            let (name, ratio) = (&r.scenario, r.paper_over_limms);
+            if r.limms_cut {
+                writeln!(
+                    f,
+                    "{name}: paper / limms total time = {ratio:.2}, but the limms run was stopped by its time budget: not a ratio of finished runs"
+                )?;
+            } else if r.paper_cut {
+                writeln!(
+                    f,
+                    "{name}: paper / limms total time ≥ {ratio:.2} (the paper run was stopped by its time budget)"
+                )?;
+            } else {
+                writeln!(f, "{name}: paper / limms total time = {ratio:.2}")?;
+            }
         }
         for r in &self.runs {
             let run = format!("{} ({}, run {})", r.scenario, r.config.name(), r.repeat + 1);

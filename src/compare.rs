@@ -11,7 +11,7 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 use crate::formulation::{BoxMode, UnitMode};
 use crate::model::World;
-use crate::output::plan::Plan;
+use crate::output::plan::{EarlyStop, Plan};
 use crate::planner::{plan, PlanSettings};
 use crate::progress::Progress;
 use crate::scenario::Scenario;
@@ -113,6 +113,8 @@ pub enum VariantStatus {
     SolverFailure,
     /// Interrupted (Ctrl-C); the numbers are those of the best plan so far.
     Interrupted,
+    /// Its time budget ran out; the numbers are those of the best plan so far.
+    TimeBudget,
 }
 
 impl VariantStatus {
@@ -124,6 +126,7 @@ impl VariantStatus {
             VariantStatus::Infeasible => "infeasible",
             VariantStatus::SolverFailure => "solver failure",
             VariantStatus::Interrupted => "interrupted",
+            VariantStatus::TimeBudget => "time budget",
         }
     }
 }
@@ -165,7 +168,17 @@ pub fn outcome(result: Result<Plan>) -> (VariantStatus, Option<String>, Option<P
     match result {
         Ok(p) => {
             if !p.complete {
-                (VariantStatus::Interrupted, None, Some(p))
+                let status = match p.stopped_early {
+                    Some(EarlyStop::TimeBudget) => VariantStatus::TimeBudget,
+                    _ => VariantStatus::Interrupted,
+                };
+                let why = format!(
+                    "stopped after {} ADMM iteration(s) in {:.1} s; best plan so far: max violation {:.3e}",
+                    p.admm.iterations.len(),
+                    p.stats.total_seconds,
+                    p.check.max_violation
+                );
+                (status, Some(why), Some(p))
             } else if !p.check.passed {
                 let worst = p.check.families.iter().find(|f| !f.passed);
                 let why = format!(

@@ -13,7 +13,7 @@ use limms::admm::ModeSearch;
 use limms::bench::scaling::{scaling, Sweep};
 use limms::bench::{bench, BenchConfig};
 use limms::compare::{compare, Variant};
-use limms::output::plan::Plan;
+use limms::output::plan::{EarlyStop, Plan};
 use limms::planner::{plan, PlanSettings};
 use limms::scenario::{builtin, builtin_names, Scenario};
 use limms::solve::MipSolverChoice;
@@ -212,6 +212,11 @@ struct SettingsArgs {
     /// horizon); applied after the flags above.
     #[arg(long, value_enum, default_value_t = ConfigArg::Limms)]
     config: ConfigArg,
+    /// Wall-clock budget of each planning run, seconds: once spent, the run
+    /// ends after its ADMM iteration in progress with the best plan so far
+    /// (`"complete": false`, exit 5), as after Ctrl-C. Default: none.
+    #[arg(long, value_name = "SECONDS")]
+    max_time: Option<f64>,
 }
 
 /// Settings of the gait refinement (`limms refine-gait`, `limms plan --refine-gait`).
@@ -278,7 +283,18 @@ impl SettingsArgs {
                 "a number of seconds > 0",
             ));
         }
-        let mut settings = PlanSettings::default();
+        if let Some(b) = self.max_time.filter(|b| !(b.is_finite() && *b > 0.0)) {
+            return Err(Error::invalid(
+                "command line",
+                "--max-time",
+                b,
+                "a number of seconds > 0",
+            ));
+        }
+        let mut settings = PlanSettings {
+            time_budget: self.max_time,
+            ..PlanSettings::default()
+        };
         settings.admm.iterations = self.iterations;
         settings.admm.mip.time_limit = self.time_limit;
         settings.admm.first_mip.time_limit = self.time_limit;
@@ -526,6 +542,7 @@ fn run_plan(
             "plan": path,
             "files": rendered,
             "complete": p.complete,
+            "stopped_early": p.stopped_early,
             "check_passed": p.check.passed,
             "max_violation": p.check.max_violation,
             "iterations": p.admm.iterations.len(),
@@ -533,7 +550,11 @@ fn run_plan(
         }),
     );
     if !p.complete {
-        eprintln!("interrupted: wrote the best plan so far (\"complete\": false)");
+        let why = match p.stopped_early {
+            Some(EarlyStop::TimeBudget) => "time budget (--max-time) spent",
+            _ => "interrupted",
+        };
+        eprintln!("{why}: wrote the best plan so far (\"complete\": false)");
         return ExitCode::from(exit::INTERRUPTED);
     }
     if !p.check.passed {
@@ -710,7 +731,12 @@ fn print_summary(p: &Plan) {
     println!(
         "  ADMM iterations      {}{}",
         p.admm.iterations.len(),
-        if p.admm.converged { " (converged)" } else { "" }
+        match (p.admm.converged, p.stopped_early) {
+            (true, _) => " (converged)",
+            (_, Some(EarlyStop::TimeBudget)) => " (stopped: time budget spent)",
+            (_, Some(EarlyStop::Interrupted)) => " (stopped: interrupted)",
+            _ => "",
+        }
     );
     if let Some(r) = last {
         println!(

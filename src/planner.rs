@@ -2,7 +2,8 @@
 //! verified by the independent checker.
 
 use std::collections::BTreeMap;
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
 
 use crate::admm::{self, AdmmOutcome, AdmmSettings};
 use crate::error::{Error, Infeasibility};
@@ -11,8 +12,8 @@ use crate::formulation::nlp::KnotState;
 use crate::formulation::{ContactKind, EndName, Family, StepModes};
 use crate::model::{World, LINKS};
 use crate::output::plan::{
-    AdmmSection, BoxState, Connection, ContactForce, Frame, Plan, PolishSection, Stats, Step,
-    TimeLimitsHit, UnitState, SCHEMA_VERSION,
+    AdmmSection, BoxState, Connection, ContactForce, EarlyStop, Frame, Plan, PolishSection, Stats,
+    Step, TimeLimitsHit, UnitState, SCHEMA_VERSION,
 };
 use crate::polish::{self, PolishOutcome, PolishScope};
 use crate::scenario::{ResolvedRule, RuleKind, Scenario};
@@ -31,6 +32,13 @@ pub struct PlanSettings {
     pub mip_solver: MipSolverChoice,
     /// Checker tolerance in SI units (default 1e-6).
     pub check_tolerance: f64,
+    /// Wall-clock budget of the whole run, s (default `None`: no budget).
+    /// Like Ctrl-C it is polled between solver calls: once it is spent,
+    /// ADMM ends after the iteration in progress (at least one runs, so
+    /// that there is a plan; each solve keeps its own time limit) and the
+    /// best plan so far is returned, not complete, with
+    /// [`EarlyStop::TimeBudget`].
+    pub time_budget: Option<f64>,
 }
 
 impl Default for PlanSettings {
@@ -40,20 +48,66 @@ impl Default for PlanSettings {
             polish: polish::default_settings(),
             mip_solver: MipSolverChoice::Highs,
             check_tolerance: 1e-6,
+            time_budget: None,
         }
     }
 }
 
-/// Plans a scenario end to end. `stop` ends ADMM early (Ctrl-C); the plan is
-/// then marked incomplete. `progress` sees every ADMM iteration and the
-/// start of every long solver step.
+/// Plans a scenario end to end. `stop` ends ADMM early (Ctrl-C), and so
+/// does a spent [`PlanSettings::time_budget`]; the plan is then marked
+/// incomplete, with the reason in [`Plan::stopped_early`]. `progress` sees
+/// every ADMM iteration and the start of every long solver step.
 pub fn plan(
     s: &Scenario,
     settings: &PlanSettings,
     stop: &AtomicBool,
     progress: &mut dyn FnMut(crate::progress::Progress<'_>),
 ) -> Result<Plan> {
-    let clock = std::time::Instant::now();
+    let clock = Instant::now();
+    // A budget too large for a `Duration` is no budget.
+    let budget = settings
+        .time_budget
+        .and_then(|b| Duration::try_from_secs_f64(b.max(0.0)).ok());
+    let Some(deadline) = budget.and_then(|b| clock.checked_add(b)) else {
+        return plan_until(s, settings, stop, None, clock, progress);
+    };
+    // A watcher raises the run's own flag on Ctrl-C or once the budget is
+    // spent, whichever comes first; the run polls that flag.
+    let halt = AtomicBool::new(false);
+    let spent = AtomicBool::new(false);
+    let done = AtomicBool::new(false);
+    std::thread::scope(|scope| {
+        scope.spawn(|| {
+            while !done.load(Ordering::SeqCst) {
+                if Instant::now() >= deadline {
+                    spent.store(true, Ordering::SeqCst);
+                    halt.store(true, Ordering::SeqCst);
+                    break;
+                }
+                if stop.load(Ordering::SeqCst) {
+                    halt.store(true, Ordering::SeqCst);
+                    break;
+                }
+                std::thread::sleep(Duration::from_millis(20));
+            }
+        });
+        let result = plan_until(s, settings, &halt, Some(&spent), clock, progress);
+        done.store(true, Ordering::SeqCst);
+        result
+    })
+}
+
+/// [`plan`] polling `halt`; `budget_spent` says whether a raised `halt`
+/// means the time budget (else an interrupt).
+fn plan_until(
+    s: &Scenario,
+    settings: &PlanSettings,
+    halt: &AtomicBool,
+    budget_spent: Option<&AtomicBool>,
+    clock: Instant,
+    progress: &mut dyn FnMut(crate::progress::Progress<'_>),
+) -> Result<Plan> {
+    let stop = halt;
     crate::precheck::precheck(s)?;
     let world = World::new(s);
     let mut mip = MipFormulation::new(s, &world);
@@ -90,7 +144,7 @@ pub fn plan(
         // the NLP's rows do).
         let feasible = pol.failed_knot.is_none()
             && worst(&pol) <= settings.check_tolerance
-            && crate::check::check_plan(&assemble(s, o, &pol, true), settings.check_tolerance)
+            && crate::check::check_plan(&assemble(s, o, &pol, None), settings.check_tolerance)
                 .passed;
         let better = best
             .as_ref()
@@ -120,7 +174,14 @@ pub fn plan(
         )),
         e => e,
     })?;
-    let interrupted = stop.load(std::sync::atomic::Ordering::SeqCst);
+    let interrupted = stop.load(Ordering::SeqCst);
+    let stopped_early = interrupted.then(|| {
+        if budget_spent.is_some_and(|b| b.load(Ordering::SeqCst)) {
+            EarlyStop::TimeBudget
+        } else {
+            EarlyStop::Interrupted
+        }
+    });
     let (mut outcome, mut pol) = best.expect("ADMM offers every iterate");
     // After Ctrl-C the best plan so far is returned as it is: the knots
     // after its first failed one keep their ADMM poses.
@@ -149,7 +210,7 @@ pub fn plan(
     outcome.mip_seconds = last.mip_seconds;
     outcome.nlp_seconds = last.nlp_seconds;
     outcome.converged = last.converged;
-    let mut plan = assemble(s, &outcome, &pol, !interrupted);
+    let mut plan = assemble(s, &outcome, &pol, stopped_early);
     plan.stats = Stats {
         mip_solver: mip_backend.name().into(),
         nlp_solver: "ripopt".into(),
@@ -299,7 +360,14 @@ fn connections_of(modes: &StepModes, l: usize) -> Vec<Connection> {
 }
 
 /// Builds the plan from the ADMM modes and the polished states.
-fn assemble(s: &Scenario, admm: &AdmmOutcome, pol: &PolishOutcome, complete: bool) -> Plan {
+/// `stopped_early`: why the run ended early, if it did (the plan is then
+/// not complete).
+fn assemble(
+    s: &Scenario,
+    admm: &AdmmOutcome,
+    pol: &PolishOutcome,
+    stopped_early: Option<EarlyStop>,
+) -> Plan {
     let dt = s.step_durations();
     let mut time = 0.0;
     let mut steps = Vec::new();
@@ -367,7 +435,8 @@ fn assemble(s: &Scenario, admm: &AdmmOutcome, pol: &PolishOutcome, complete: boo
     Plan {
         schema_version: SCHEMA_VERSION,
         limms_version: env!("CARGO_PKG_VERSION").into(),
-        complete,
+        complete: stopped_early.is_none(),
+        stopped_early,
         scenario: s.clone(),
         steps,
         admm: AdmmSection {

@@ -21,8 +21,11 @@ pub struct Plan {
     pub schema_version: u32,
     /// Version of limms that wrote it.
     pub limms_version: String,
-    /// `false` when the run was interrupted and this is the best plan so far.
+    /// `false` when the run was stopped early and this is the best plan so far.
     pub complete: bool,
+    /// What stopped the run early (only in a plan that is not complete).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stopped_early: Option<EarlyStop>,
     /// The scenario (with every default filled in) the plan was made for.
     pub scenario: Scenario,
     /// One entry per knot.
@@ -35,6 +38,16 @@ pub struct Plan {
     pub stats: Stats,
     /// Result of the independent checker on this plan.
     pub check: CheckReport,
+}
+
+/// Why a run ended before ADMM did: the plan is then the best so far.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EarlyStop {
+    /// Ctrl-C (or the caller's stop flag).
+    Interrupted,
+    /// The run's wall-clock budget ([`crate::planner::PlanSettings::time_budget`]) was spent.
+    TimeBudget,
 }
 
 /// One knot of the plan.

@@ -145,6 +145,7 @@ fn envelope(scenario: Scenario, steps: Vec<Step>) -> Plan {
         schema_version: SCHEMA_VERSION,
         limms_version: "test".into(),
         complete: true,
+        stopped_early: None,
         scenario,
         steps,
         admm: AdmmSection {

@@ -62,3 +62,87 @@ fn sigint_writes_the_best_plan_so_far_and_exits_5() {
     eprintln!("stopped {waited:?} after SIGINT");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `--max-time`: once the budget is spent the run ends after its ADMM
+/// iteration in progress, like Ctrl-C — the best plan so far, whole, marked
+/// `"complete": false` with `"stopped_early": "time_budget"`, exit 5. With
+/// 0.1 s, the budget is gone before iteration 0 ends (hardware-lift needs
+/// several iterations to plan), so exactly one iteration runs.
+#[test]
+fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
+    let dir = temp_dir("max-time");
+    let out = dir.to_str().unwrap();
+    let (code, stdout, stderr) =
+        crate::common::limms(&["plan", "hardware-lift", "--max-time", "0.1", "--out", out]);
+    assert_eq!(code, 5, "{stdout}\n{stderr}");
+    assert!(
+        stderr.contains("time budget (--max-time) spent"),
+        "{stderr}"
+    );
+    assert!(stdout.contains("(stopped: time budget spent)"), "{stdout}");
+    let text = std::fs::read_to_string(dir.join("plan.json")).expect("plan.json written");
+    let plan: serde_json::Value = serde_json::from_str(&text).expect("plan.json is whole");
+    assert_eq!(plan["complete"], serde_json::Value::Bool(false));
+    assert_eq!(plan["stopped_early"], "time_budget");
+    assert_eq!(plan["admm"]["iterations"].as_array().map(Vec::len), Some(1));
+    assert!(plan["steps"].as_array().is_some_and(|s| s.len() == 8));
+    assert_no_temp_files(&dir);
+    let _ = std::fs::remove_dir_all(&dir);
+
+    // A budget that is not a positive number of seconds is refused.
+    for bad in ["0", "inf", "nan"] {
+        let (code, _, stderr) = crate::common::limms(&["plan", "hardware-lift", "--max-time", bad]);
+        assert_eq!(code, 2, "--max-time {bad}: {stderr}");
+        assert!(
+            stderr.contains("--max-time") && stderr.contains("a number of seconds > 0"),
+            "{stderr}"
+        );
+    }
+}
+
+/// `bench --compare paper --max-time`: runs cut by the budget are labelled
+/// `time budget` in the table and the JSON, and a ratio of cut runs says so.
+#[test]
+fn bench_reports_runs_cut_by_their_time_budget() {
+    let dir = temp_dir("bench-max-time");
+    let json = dir.join("bench.json");
+    let (code, stdout, stderr) = crate::common::limms(&[
+        "bench",
+        "hardware-lift",
+        "--compare",
+        "paper",
+        "--max-time",
+        "0.1",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{stdout}\n{stderr}");
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let runs = report["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 2);
+    for r in runs {
+        assert_eq!(r["status"], "time_budget", "{r}");
+        assert_eq!(r["iterations"], 1, "{r}");
+        assert!(
+            r["reason"]
+                .as_str()
+                .is_some_and(|w| w.starts_with("stopped after 1 ADMM iteration(s)")),
+            "{r}"
+        );
+    }
+    let ratio = &report["ratios"][0];
+    assert_eq!(ratio["paper_cut"], true);
+    assert_eq!(ratio["limms_cut"], true);
+    assert_eq!(
+        stdout.matches("| time budget ").count(),
+        2,
+        "both rows say why they stopped:\n{stdout}"
+    );
+    assert!(
+        stdout.contains("hardware-lift: paper / limms total time = ")
+            && stdout.contains("not a ratio of finished runs"),
+        "{stdout}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
