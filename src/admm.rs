@@ -14,6 +14,7 @@ use crate::formulation::mip::MipFormulation;
 use crate::formulation::nlp::{KnotState, NlpBuilder};
 use crate::formulation::StepModes;
 use crate::model::{World, BOX_FACES, FRAMES, LINKS};
+use crate::output::plan::EarlyStop;
 use crate::progress::{Progress, Stage};
 use crate::scenario::Scenario;
 use crate::solve::relax_fix::{fix_and_optimize, relax_and_fix};
@@ -781,7 +782,18 @@ pub fn run(
         });
         // Without a start, first find any solution (long limit, stop at the
         // first), then improve it like every later iteration.
+        // A stop before any MIP solution leaves nothing to return.
+        let stopped = || {
+            stop.load(std::sync::atomic::Ordering::SeqCst)
+                .then(|| Error::Stopped {
+                    cause: EarlyStop::Interrupted,
+                    stage: "the search for a first MIP solution".into(),
+                })
+        };
         if start.is_none() {
+            if let Some(e) = stopped() {
+                return Err(e);
+            }
             let mut first = mip_backend.solve(&mip.model, None, &settings.first_mip);
             first_seconds += first.seconds;
             if first.values.is_none()
@@ -790,6 +802,9 @@ pub fn run(
                     MipStatus::Infeasible | MipStatus::InfeasibleOrUnbounded
                 )
             {
+                if let Some(e) = stopped() {
+                    return Err(e);
+                }
                 first =
                     mip_backend.solve(&mip.model, None, &until_first_solution(&settings.first_mip));
                 first_seconds += first.seconds;
@@ -797,7 +812,7 @@ pub fn run(
             if first.values.is_some() {
                 start = first.values;
             } else {
-                return Err(mip_error(mip, mip_backend, &first, it));
+                return Err(stopped().unwrap_or_else(|| mip_error(mip, mip_backend, &first, it)));
             }
         }
         let search =

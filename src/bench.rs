@@ -130,13 +130,36 @@ pub struct TimeRatio {
     pub scenario: String,
     /// Median paper total / median limms total.
     pub paper_over_limms: f64,
-    /// Whether a paper run was cut by its time budget
-    /// ([`PlanSettings::time_budget`]): with the limms runs whole, the
-    /// ratio is then a lower bound.
-    pub paper_cut: bool,
-    /// Whether a limms run was cut by its time budget: the ratio then
-    /// compares unfinished runs.
-    pub limms_cut: bool,
+    /// How the paper runs ended (the first repeat's status).
+    pub paper: VariantStatus,
+    /// How the limms runs ended.
+    pub limms: VariantStatus,
+}
+
+impl TimeRatio {
+    /// What the ratio measures: the time to a checked plan of each
+    /// configuration only when both made one; a lower bound of it when limms
+    /// made one and the paper run was cut by its time budget
+    /// ([`PlanSettings::time_budget`]); otherwise the seconds of runs that
+    /// did not both end in a plan.
+    pub fn kind(&self) -> RatioKind {
+        match (self.limms, self.paper) {
+            (VariantStatus::Feasible, VariantStatus::Feasible) => RatioKind::Plans,
+            (VariantStatus::Feasible, VariantStatus::TimeBudget) => RatioKind::LowerBound,
+            _ => RatioKind::NotPlans,
+        }
+    }
+}
+
+/// See [`TimeRatio::kind`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RatioKind {
+    /// Both configurations made a checked plan.
+    Plans,
+    /// limms made one; the paper run was cut by its budget.
+    LowerBound,
+    /// At least one of the two made no checked plan.
+    NotPlans,
 }
 
 /// The median of `v` (mean of the middle two for an even count).
@@ -250,11 +273,6 @@ pub fn bench(
             }
         }
         let mut totals = Vec::new();
-        let cut = |c: BenchConfig| {
-            runs[first..]
-                .iter()
-                .any(|r: &BenchRun| r.config == c && r.status == VariantStatus::TimeBudget)
-        };
         for &c in configs {
             let mine: Vec<&BenchRun> = runs[first..].iter().filter(|r| r.config == c).collect();
             let Some(head) = mine.first() else { continue };
@@ -265,19 +283,21 @@ pub fn bench(
             m.nlp_seconds = mid(|r| r.nlp_seconds);
             m.polish_seconds = mid(|r| r.polish_seconds);
             m.total_seconds = mid(|r| r.total_seconds);
-            totals.push((c, m.total_seconds));
+            totals.push((c, m.total_seconds, m.status));
             rows.push(BenchRow {
                 median: m,
                 repeats: mine.len(),
             });
         }
-        let total = |c| totals.iter().find(|t| t.0 == c).map(|t| t.1);
-        if let (Some(p), Some(l)) = (total(BenchConfig::Paper), total(BenchConfig::Limms)) {
+        let total = |c| totals.iter().find(|t| t.0 == c).map(|t| (t.1, t.2));
+        if let (Some((p, paper)), Some((l, limms))) =
+            (total(BenchConfig::Paper), total(BenchConfig::Limms))
+        {
             ratios.push(TimeRatio {
                 scenario: s.name.clone(),
                 paper_over_limms: p / l,
-                paper_cut: cut(BenchConfig::Paper),
-                limms_cut: cut(BenchConfig::Limms),
+                paper,
+                limms,
             });
         }
     }
@@ -351,18 +371,18 @@ impl std::fmt::Display for BenchReport {
         write!(f, "{}", crate::output::table::render(&header, &rows))?;
         for r in &self.ratios {
             let (name, ratio) = (&r.scenario, r.paper_over_limms);
-            if r.limms_cut {
-                writeln!(
-                    f,
-                    "{name}: paper / limms total time = {ratio:.2}, but the limms run was stopped by its time budget: not a ratio of finished runs"
-                )?;
-            } else if r.paper_cut {
-                writeln!(
+            match r.kind() {
+                RatioKind::Plans => writeln!(f, "{name}: paper / limms total time = {ratio:.2}")?,
+                RatioKind::LowerBound => writeln!(
                     f,
                     "{name}: paper / limms total time ≥ {ratio:.2} (the paper run was stopped by its time budget)"
-                )?;
-            } else {
-                writeln!(f, "{name}: paper / limms total time = {ratio:.2}")?;
+                )?,
+                RatioKind::NotPlans => writeln!(
+                    f,
+                    "{name}: paper / limms total time = {ratio:.2}, not a ratio of plans (paper: {}, limms: {})",
+                    r.paper.label(),
+                    r.limms.label()
+                )?,
             }
         }
         for r in &self.runs {

@@ -192,6 +192,13 @@ pub fn outcome(result: Result<Plan>) -> (VariantStatus, Option<String>, Option<P
             }
         }
         Err(Error::Infeasible(why)) => (VariantStatus::Infeasible, Some(why.to_string()), None),
+        Err(e @ Error::Stopped { cause, .. }) => {
+            let status = match cause {
+                EarlyStop::TimeBudget => VariantStatus::TimeBudget,
+                EarlyStop::Interrupted => VariantStatus::Interrupted,
+            };
+            (status, Some(e.to_string()), None)
+        }
         Err(e) => (VariantStatus::SolverFailure, Some(e.to_string()), None),
     }
 }

@@ -137,6 +137,15 @@ pub enum Error {
         /// The solver's own status.
         status: String,
     },
+    /// The run was stopped (Ctrl-C or its time budget) before it had any
+    /// plan to return.
+    #[error("{cause} before there was any plan to write (during {stage})")]
+    Stopped {
+        /// What stopped it.
+        cause: crate::output::plan::EarlyStop,
+        /// Where in the pipeline (e.g. `the search for a first MIP solution`).
+        stage: String,
+    },
     /// A plan file is malformed or inconsistent.
     #[error("plan: {0}")]
     Plan(String),

@@ -363,6 +363,7 @@ fn code_of(e: &Error) -> u8 {
         Error::Parse { .. } | Error::Invalid { .. } | Error::Plan(_) => exit::INVALID_INPUT,
         Error::Infeasible(_) => exit::INFEASIBLE,
         Error::Solver { .. } => exit::SOLVER_FAILURE,
+        Error::Stopped { .. } => exit::INTERRUPTED,
         Error::Io { .. } | Error::Render { .. } => exit::IO,
     }
 }

@@ -108,6 +108,14 @@ fn plan_until(
     progress: &mut dyn FnMut(crate::progress::Progress<'_>),
 ) -> Result<Plan> {
     let stop = halt;
+    // What a raised `halt` means.
+    let cause = || {
+        if budget_spent.is_some_and(|b| b.load(Ordering::SeqCst)) {
+            EarlyStop::TimeBudget
+        } else {
+            EarlyStop::Interrupted
+        }
+    };
     crate::precheck::precheck(s)?;
     let world = World::new(s);
     let mut mip = MipFormulation::new(s, &world);
@@ -172,16 +180,14 @@ fn plan_until(
             &settings.admm.first_mip,
             why,
         )),
+        Error::Stopped { stage, .. } => Error::Stopped {
+            cause: cause(),
+            stage,
+        },
         e => e,
     })?;
     let interrupted = stop.load(Ordering::SeqCst);
-    let stopped_early = interrupted.then(|| {
-        if budget_spent.is_some_and(|b| b.load(Ordering::SeqCst)) {
-            EarlyStop::TimeBudget
-        } else {
-            EarlyStop::Interrupted
-        }
-    });
+    let stopped_early = interrupted.then(cause);
     let (mut outcome, mut pol) = best.expect("ADMM offers every iterate");
     // After Ctrl-C the best plan so far is returned as it is: the knots
     // after its first failed one keep their ADMM poses.

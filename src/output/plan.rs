@@ -50,6 +50,16 @@ pub enum EarlyStop {
     TimeBudget,
 }
 
+impl std::fmt::Display for EarlyStop {
+    /// `interrupted` or `time budget spent`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            EarlyStop::Interrupted => "interrupted",
+            EarlyStop::TimeBudget => "time budget spent",
+        })
+    }
+}
+
 /// One knot of the plan.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

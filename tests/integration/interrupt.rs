@@ -101,7 +101,8 @@ fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
 }
 
 /// `bench --compare paper --max-time`: runs cut by the budget are labelled
-/// `time budget` in the table and the JSON, and a ratio of cut runs says so.
+/// `time budget` in the table and the JSON, and a ratio of runs that made no
+/// plan says so.
 #[test]
 fn bench_reports_runs_cut_by_their_time_budget() {
     let dir = temp_dir("bench-max-time");
@@ -132,8 +133,8 @@ fn bench_reports_runs_cut_by_their_time_budget() {
         );
     }
     let ratio = &report["ratios"][0];
-    assert_eq!(ratio["paper_cut"], true);
-    assert_eq!(ratio["limms_cut"], true);
+    assert_eq!(ratio["paper"], "time_budget");
+    assert_eq!(ratio["limms"], "time_budget");
     assert_eq!(
         stdout.matches("| time budget ").count(),
         2,
@@ -141,8 +142,42 @@ fn bench_reports_runs_cut_by_their_time_budget() {
     );
     assert!(
         stdout.contains("hardware-lift: paper / limms total time = ")
-            && stdout.contains("not a ratio of finished runs"),
+            && stdout.contains("not a ratio of plans (paper: time budget, limms: time budget)"),
         "{stdout}"
     );
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A stop raised before the MIP has any solution leaves no plan to return:
+/// the planner says so (exit 5 in the CLI) instead of searching on for a
+/// first solution.
+#[test]
+fn a_stop_before_the_first_mip_solution_is_reported_as_such() {
+    use limms::output::plan::EarlyStop;
+    let s = limms::scenario::Scenario::load("hardware-lift").expect("built in");
+    let stop = std::sync::atomic::AtomicBool::new(true);
+    let settings = limms::planner::PlanSettings::default();
+    let clock = Instant::now();
+    let err = limms::planner::plan(&s, &settings, &stop, &mut |_| {})
+        .expect_err("no plan without a MIP solution");
+    assert!(
+        matches!(
+            err,
+            limms::Error::Stopped {
+                cause: EarlyStop::Interrupted,
+                ..
+            }
+        ),
+        "{err}"
+    );
+    assert_eq!(
+        err.to_string(),
+        "interrupted before there was any plan to write (during the search for a first MIP solution)"
+    );
+    // No MIP was solved: the stop is seen before the first search.
+    assert!(
+        clock.elapsed() < Duration::from_secs(5),
+        "{:?}",
+        clock.elapsed()
+    );
 }
