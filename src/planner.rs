@@ -136,6 +136,7 @@ fn plan_until(
     let reach = |p: &PolishOutcome| p.failed_knot.unwrap_or(usize::MAX);
     let mut polish_seconds = 0.0;
     let mut polish_time_limits = 0;
+    let mut planned = false;
     let mut on_iterate = |o: &AdmmOutcome| {
         let pol = polish::polish(
             s,
@@ -160,6 +161,7 @@ fn plan_until(
         if better {
             best = Some((o.clone(), pol));
         }
+        planned |= feasible;
         feasible
     };
     let last = admm::run(
@@ -187,7 +189,8 @@ fn plan_until(
         e => e,
     })?;
     let interrupted = stop.load(Ordering::SeqCst);
-    let stopped_early = interrupted.then(cause);
+    // A stop raised during the iteration that planned stopped nothing.
+    let stopped_early = (interrupted && !planned).then(cause);
     let (mut outcome, mut pol) = best.expect("ADMM offers every iterate");
     // After Ctrl-C the best plan so far is returned as it is: the knots
     // after its first failed one keep their ADMM poses.

@@ -181,3 +181,31 @@ fn a_stop_before_the_first_mip_solution_is_reported_as_such() {
         clock.elapsed()
     );
 }
+
+/// A stop raised while the iteration that plans is being polished stops
+/// nothing: the plan that passes the checker is returned complete.
+/// hardware-lift's first iterate that passes is its 9th (iteration 8), and
+/// the stop is raised as that iterate is offered for polish.
+#[test]
+fn a_stop_during_the_iteration_that_plans_leaves_the_plan_complete() {
+    use limms::progress::{Progress, Stage};
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let s = limms::scenario::Scenario::load("hardware-lift").expect("built in");
+    let stop = AtomicBool::new(false);
+    let settings = limms::planner::PlanSettings::default();
+    let p = limms::planner::plan(&s, &settings, &stop, &mut |e| {
+        if let Progress::Stage {
+            iteration: 8,
+            stage: Stage::Iterate,
+        } = e
+        {
+            stop.store(true, Ordering::SeqCst);
+        }
+    })
+    .expect("hardware-lift plans");
+    assert_eq!(p.admm.iterations.len(), 9);
+    assert!(stop.load(Ordering::SeqCst), "the stop was raised");
+    assert!(p.check.passed, "max violation {}", p.check.max_violation);
+    assert!(p.complete);
+    assert_eq!(p.stopped_early, None);
+}
