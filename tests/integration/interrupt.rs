@@ -102,14 +102,15 @@ fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
 
 /// `bench --compare paper --max-time`: runs cut by the budget are labelled
 /// `time budget` in the table and the JSON, and a ratio of runs that made no
-/// plan says so.
+/// plan says so. (The tiny logic-seed scenario needs more than its first
+/// iteration to plan, so 0.1 s cuts both runs after it.)
 #[test]
 fn bench_reports_runs_cut_by_their_time_budget() {
     let dir = temp_dir("bench-max-time");
     let json = dir.join("bench.json");
     let (code, stdout, stderr) = crate::common::limms(&[
         "bench",
-        "hardware-lift",
+        "tests/fixtures/scenario-logic.toml",
         "--compare",
         "paper",
         "--max-time",
@@ -141,7 +142,7 @@ fn bench_reports_runs_cut_by_their_time_budget() {
         "both rows say why they stopped:\n{stdout}"
     );
     assert!(
-        stdout.contains("hardware-lift: paper / limms total time = ")
+        stdout.contains("logic-seed: paper / limms total time = ")
             && stdout.contains("not a ratio of plans (paper: time budget, limms: time budget)"),
         "{stdout}"
     );
