@@ -91,9 +91,16 @@ pub fn plan(
                 std::thread::sleep(Duration::from_millis(20));
             }
         });
-        let result = plan_until(s, settings, &halt, Some(&spent), clock, progress);
-        done.store(true, Ordering::SeqCst);
-        result
+        // Set on drop, so that a panic in the run also ends the watcher
+        // (the scope joins it before the panic goes on).
+        struct SetOnDrop<'a>(&'a AtomicBool);
+        impl Drop for SetOnDrop<'_> {
+            fn drop(&mut self) {
+                self.0.store(true, Ordering::SeqCst);
+            }
+        }
+        let _done = SetOnDrop(&done);
+        plan_until(s, settings, &halt, Some(&spent), clock, progress)
     })
 }
 
