@@ -129,6 +129,14 @@ impl VariantStatus {
             VariantStatus::TimeBudget => "time budget",
         }
     }
+
+    /// The status of a run that `cause` stopped early.
+    pub fn stopped_by(cause: EarlyStop) -> VariantStatus {
+        match cause {
+            EarlyStop::Interrupted => VariantStatus::Interrupted,
+            EarlyStop::TimeBudget => VariantStatus::TimeBudget,
+        }
+    }
 }
 
 /// The result of one variant.
@@ -168,10 +176,10 @@ pub fn outcome(result: Result<Plan>) -> (VariantStatus, Option<String>, Option<P
     match result {
         Ok(p) => {
             if !p.complete {
-                let status = match p.stopped_early {
-                    Some(EarlyStop::TimeBudget) => VariantStatus::TimeBudget,
-                    _ => VariantStatus::Interrupted,
-                };
+                // A plan written before `stopped_early` existed was interrupted.
+                let status = p
+                    .stopped_early
+                    .map_or(VariantStatus::Interrupted, VariantStatus::stopped_by);
                 let why = format!(
                     "stopped after {} ADMM iteration(s) in {:.1} s; best plan so far: max violation {:.3e}",
                     p.admm.iterations.len(),
@@ -193,11 +201,7 @@ pub fn outcome(result: Result<Plan>) -> (VariantStatus, Option<String>, Option<P
         }
         Err(Error::Infeasible(why)) => (VariantStatus::Infeasible, Some(why.to_string()), None),
         Err(e @ Error::Stopped { cause, .. }) => {
-            let status = match cause {
-                EarlyStop::TimeBudget => VariantStatus::TimeBudget,
-                EarlyStop::Interrupted => VariantStatus::Interrupted,
-            };
-            (status, Some(e.to_string()), None)
+            (VariantStatus::stopped_by(cause), Some(e.to_string()), None)
         }
         Err(e) => (VariantStatus::SolverFailure, Some(e.to_string()), None),
     }

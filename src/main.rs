@@ -733,10 +733,9 @@ fn print_summary(p: &Plan) {
         "  ADMM iterations      {}{}",
         p.admm.iterations.len(),
         match (p.admm.converged, p.stopped_early) {
-            (true, _) => " (converged)",
-            (_, Some(EarlyStop::TimeBudget)) => " (stopped: time budget spent)",
-            (_, Some(EarlyStop::Interrupted)) => " (stopped: interrupted)",
-            _ => "",
+            (true, _) => " (converged)".to_string(),
+            (_, Some(cause)) => format!(" (stopped: {cause})"),
+            _ => String::new(),
         }
     );
     if let Some(r) = last {

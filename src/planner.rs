@@ -104,18 +104,17 @@ pub fn plan(
     })
 }
 
-/// [`plan`] polling `halt`; `budget_spent` says whether a raised `halt`
+/// [`plan`] polling `stop`; `budget_spent` says whether a raised `stop`
 /// means the time budget (else an interrupt).
 fn plan_until(
     s: &Scenario,
     settings: &PlanSettings,
-    halt: &AtomicBool,
+    stop: &AtomicBool,
     budget_spent: Option<&AtomicBool>,
     clock: Instant,
     progress: &mut dyn FnMut(crate::progress::Progress<'_>),
 ) -> Result<Plan> {
-    let stop = halt;
-    // What a raised `halt` means.
+    // What a raised `stop` means.
     let cause = || {
         if budget_spent.is_some_and(|b| b.load(Ordering::SeqCst)) {
             EarlyStop::TimeBudget
