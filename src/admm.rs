@@ -34,7 +34,8 @@ pub struct AdmmSettings {
     pub rho: f64,
     /// W⁰: initial consensus weight (default 1).
     pub initial_weight: f64,
-    /// Stop when the mean box and joint position residuals are below this, m (default 1e-3).
+    /// Stop when the mean box and joint position residuals are below this, m
+    /// (default 1e-3), and every knot NLP of the iteration converged.
     pub tolerance: f64,
     /// MIP settings of every warm-started ADMM MIP solve (all but the
     /// search for a first solution).
@@ -604,11 +605,7 @@ fn finish(
 /// The model with every integer column fixed to its (rounded) value in `x`.
 fn fixed_modes(model: &crate::solve::MipModel, x: &[f64]) -> crate::solve::MipModel {
     let mut lp = model.clone();
-    for j in 0..lp.columns.len() {
-        if lp.columns[j].integer {
-            lp.fix(Var(j as u32), x[j].round());
-        }
-    }
+    lp.fix_integers(x);
     lp
 }
 
@@ -1015,7 +1012,10 @@ pub fn run(
             return Ok(candidate);
         }
         last_candidate = Some(candidate);
-        if res.box_position.mean < settings.tolerance
+        // Consensus with a knot NLP that did not converge is consensus with
+        // a point that breaks the NLP's constraints: not converged.
+        if failures == 0
+            && res.box_position.mean < settings.tolerance
             && res.joint_position.mean < settings.tolerance
         {
             converged = true;

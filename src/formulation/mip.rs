@@ -338,12 +338,7 @@ impl MipFormulation {
     /// Fixes every binary to its value in `x` (used to test an assignment or
     /// to solve the continuous part with the modes held).
     pub fn fix_binaries(&mut self, x: &[f64]) {
-        for j in 0..self.model.columns.len() {
-            if self.model.columns[j].integer {
-                let val = x[j].round();
-                self.model.fix(Var(j as u32), val);
-            }
-        }
+        self.model.fix_integers(x);
     }
 }
 

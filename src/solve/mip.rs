@@ -101,6 +101,16 @@ impl MipModel {
         }
     }
 
+    /// Fixes every integer column to its (rounded) value in `x`: with the
+    /// modes held the rest is an LP.
+    pub fn fix_integers(&mut self, x: &[f64]) {
+        for j in 0..self.columns.len() {
+            if self.columns[j].integer {
+                self.fix(Var(j as u32), x[j].round());
+            }
+        }
+    }
+
     /// Fixes a variable to a value (lower = upper).
     pub fn fix(&mut self, v: Var, value: f64) {
         let c = &mut self.columns[v.index()];

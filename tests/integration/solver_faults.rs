@@ -4,7 +4,7 @@
 
 use std::sync::atomic::AtomicBool;
 
-use limms::admm::{run, AdmmSettings};
+use limms::admm::{run, AdmmOutcome, AdmmSettings};
 use limms::formulation::mip::MipFormulation;
 use limms::model::World;
 use limms::scenario::Scenario;
@@ -50,6 +50,21 @@ impl NlpBackend for NanNlp {
     }
 }
 
+/// Ripopt's point of every solve, under a status of the test's choosing.
+struct Reporting(NlpStatus);
+
+impl NlpBackend for Reporting {
+    fn name(&self) -> &'static str {
+        "reporting-stub"
+    }
+    fn solve(&self, problem: &CompiledNlp, settings: &NlpSettings) -> NlpSolution {
+        NlpSolution {
+            status: self.0.clone(),
+            ..Ripopt.solve(problem, settings)
+        }
+    }
+}
+
 fn admm_with(backend: &dyn MipBackend, settings: &AdmmSettings) -> limms::Result<()> {
     admm_with_nlp(backend, &Ripopt, settings)
 }
@@ -59,7 +74,16 @@ fn admm_with_nlp(
     nlp: &dyn NlpBackend,
     settings: &AdmmSettings,
 ) -> limms::Result<()> {
-    let s = Scenario::load("throwing").unwrap();
+    admm_on("throwing", backend, nlp, settings).map(|_| ())
+}
+
+fn admm_on(
+    name: &str,
+    backend: &dyn MipBackend,
+    nlp: &dyn NlpBackend,
+    settings: &AdmmSettings,
+) -> limms::Result<AdmmOutcome> {
+    let s = Scenario::load(name).unwrap();
     let world = World::new(&s);
     let mut mip = MipFormulation::new(&s, &world);
     run(
@@ -73,7 +97,37 @@ fn admm_with_nlp(
         &mut |_| {},
         &mut |_| false,
     )
-    .map(|_| ())
+}
+
+#[test]
+fn consensus_with_a_knot_nlp_that_did_not_converge_is_not_convergence() {
+    // A tolerance every residual meets: ADMM stops after the first iteration
+    // whose knot NLPs all converged, and not before.
+    let settings = AdmmSettings {
+        iterations: 3,
+        tolerance: 1e9,
+        ..AdmmSettings::default()
+    };
+    let highs = limms::solve::highs::Highs;
+    let run_reporting = |status: NlpStatus| {
+        admm_on("hardware-lift", &highs, &Reporting(status), &settings).expect("hardware-lift runs")
+    };
+    let ok = run_reporting(NlpStatus::Optimal);
+    assert!(ok.converged);
+    assert_eq!(ok.history.len(), 1, "converged at iteration 0");
+    // Knots whose point meets every constraint count as converged whatever
+    // the status; the others stay failed.
+    let stuck = run_reporting(NlpStatus::IterationLimit);
+    assert!(
+        !stuck.converged,
+        "residuals below 1e9, but knot NLPs that stopped on their iteration limit"
+    );
+    assert_eq!(stuck.history.len(), 3, "every iteration ran");
+    let failures: Vec<usize> = stuck.history.iter().map(|r| r.nlp_failures).collect();
+    assert!(
+        failures.iter().all(|&n| n > 0),
+        "failed knots per iteration: {failures:?}"
+    );
 }
 
 #[test]
