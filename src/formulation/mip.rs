@@ -334,12 +334,6 @@ impl MipFormulation {
             }
         }
     }
-
-    /// Fixes every binary to its value in `x` (used to test an assignment or
-    /// to solve the continuous part with the modes held).
-    pub fn fix_binaries(&mut self, x: &[f64]) {
-        self.model.fix_integers(x);
-    }
 }
 
 struct Builder<'a> {

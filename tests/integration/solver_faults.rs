@@ -66,15 +66,7 @@ impl NlpBackend for Reporting {
 }
 
 fn admm_with(backend: &dyn MipBackend, settings: &AdmmSettings) -> limms::Result<()> {
-    admm_with_nlp(backend, &Ripopt, settings)
-}
-
-fn admm_with_nlp(
-    backend: &dyn MipBackend,
-    nlp: &dyn NlpBackend,
-    settings: &AdmmSettings,
-) -> limms::Result<()> {
-    admm_on("throwing", backend, nlp, settings).map(|_| ())
+    admm_on("throwing", backend, &Ripopt, settings).map(|_| ())
 }
 
 fn admm_on(
@@ -189,7 +181,8 @@ fn the_cli_exits_4_on_a_solver_failure() {
 
 #[test]
 fn a_nan_in_an_nlp_iterate_stops_the_run_with_a_diagnosis() {
-    match admm_with_nlp(
+    match admm_on(
+        "throwing",
         &limms::solve::highs::Highs,
         &NanNlp,
         &AdmmSettings::default(),
