@@ -749,8 +749,13 @@ fn print_summary(p: &Plan) {
             r.residuals.joint_rotation.max
         );
     }
+    let coupled = p
+        .polish
+        .coupled_from
+        .map(|k| format!("; knots {k}.. re-solved coupled"))
+        .unwrap_or_default();
     println!(
-        "  max violation        before polish {:.3e}, after polish {:.3e} (polish {})",
+        "  max violation        before polish {:.3e}, after polish {:.3e} (polish {}{coupled})",
         p.polish.max_violation_before, p.polish.max_violation_after, p.polish.status
     );
     println!(

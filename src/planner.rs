@@ -374,10 +374,10 @@ fn connections_of(modes: &StepModes, l: usize) -> Vec<Connection> {
         .collect()
 }
 
-/// Builds the plan from the ADMM modes and the polished states.
-/// `stopped_early`: why the run ended early, if it did (the plan is then
-/// not complete).
-fn assemble(
+/// Builds the plan (plan.json's content, its `stats` left empty) from the
+/// ADMM modes and the polished states. `stopped_early`: why the run ended
+/// early, if it did (the plan is then not complete).
+pub fn assemble(
     s: &Scenario,
     admm: &AdmmOutcome,
     pol: &PolishOutcome,
@@ -465,6 +465,7 @@ fn assemble(
             violation_before: family_map(&pol.violation_before),
             violation_after: family_map(&pol.violation_after),
             iterations: pol.iterations,
+            coupled_from: pol.coupled_from,
         },
         stats: Stats {
             mip_solver: String::new(),

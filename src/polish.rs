@@ -7,13 +7,19 @@
 //! order, each an NLP with every per-knot constraint (kinematics, latching,
 //! collisions, regions, force norms, moment balance), the box and forces held
 //! at the LP values, and exact speed limits relative to the knot before. Each
-//! knot stays close to its ADMM pose. The result is checked against one
-//! reference model over the whole horizon that holds the constraints of both
-//! sides; its violation is reported before (at the ADMM iterate) and after.
+//! knot stays close to its ADMM pose. When a knot stays infeasible (the box
+//! held where the LP put it is out of the legs' reach, say), the rest of the
+//! horizon from two knots before it (at most 8 knots, a box moving in
+//! them) is solved as one NLP with the couplings (box dynamics, speed
+//! limits), box and forces free, the knots before held at their polished
+//! states. The result is checked
+//! against one reference model over the whole horizon that holds the
+//! constraints of both sides; its violation is reported before (at the ADMM
+//! iterate) and after.
 
 use crate::admm::AdmmOutcome;
 use crate::formulation::nlp::{KnotState, NlpBuilder};
-use crate::formulation::{Family, UnitMode};
+use crate::formulation::{BoxMode, Family, UnitMode};
 use crate::model::World;
 use crate::scenario::Scenario;
 use crate::solve::{CompiledNlp, NlpBackend, NlpModel, NlpSettings, NlpStatus};
@@ -34,6 +40,9 @@ pub struct PolishOutcome {
     pub violation_after: Vec<f64>,
     /// Solver iterations, summed over knots.
     pub iterations: usize,
+    /// The first knot of the coupled tail, when the knot-by-knot solve
+    /// failed and the tail from two knots before the failure passed.
+    pub coupled_from: Option<usize>,
     /// Attempts stopped by their wall-clock limit (not reproducible to the
     /// digit; the iteration limit should end them first).
     pub time_limits: usize,
@@ -111,10 +120,10 @@ fn reference<'a>(s: &'a Scenario, world: &'a World, admm: &AdmmOutcome) -> NlpBu
     nb
 }
 
-fn evaluate(nb: &NlpBuilder, states: &[KnotState], admm: &AdmmOutcome) -> Vec<f64> {
+fn evaluate(nb: &NlpBuilder, states: &[KnotState], arrivals: &[Vec<[f64; 3]>]) -> Vec<f64> {
     let mut x = nb.model.initial.clone();
     for (t, kv) in nb.knots.iter().enumerate() {
-        kv.write(&states[t], &admm.box_arrival[t], &mut x);
+        kv.write(&states[t], &arrivals[t], &mut x);
     }
     violations(&nb.model, &x)
 }
@@ -123,13 +132,26 @@ fn violations(m: &NlpModel, x: &[f64]) -> Vec<f64> {
     m.violations(x, Family::ALL.len(), Family::Bounds.index())
 }
 
+/// Adds Σ ‖p − p_target‖² over every joint point of knot `k` to the objective.
+fn track_pose(nb: &mut NlpBuilder, k: usize, target: &KnotState) {
+    for (l, pts) in nb.knots[k].points.clone().iter().enumerate() {
+        for (j, p) in pts.iter().enumerate() {
+            for c in 0..3 {
+                nb.track(p[c], target.points[l][j][c], 1.0);
+            }
+        }
+    }
+}
+
 /// How far polish goes when a knot fails.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PolishScope {
-    /// Polish every knot (the best effort for a plan that will not pass).
+    /// Polish every knot (the best effort for a plan that will not pass),
+    /// knot by knot only: the coupled tail is not tried.
     AllKnots,
-    /// Stop at the first knot that stays infeasible: the later knots keep
-    /// their ADMM poses. Cheap for an iterate that is only being tried.
+    /// Stop at the first knot that stays infeasible, after trying the
+    /// coupled tail from two knots before it: the later knots keep their
+    /// ADMM poses. Cheap for an iterate that is only being tried.
     UntilFirstFailure,
 }
 
@@ -145,7 +167,7 @@ pub fn polish(
     let clock = std::time::Instant::now();
     let reference_model = reference(s, world, admm);
     let before: Vec<KnotState> = (0..admm.modes.len()).map(|t| guess(admm, t)).collect();
-    let violation_before = evaluate(&reference_model, &before, admm);
+    let violation_before = evaluate(&reference_model, &before, &admm.box_arrival);
     let compiled = CompiledNlp::new(&reference_model.model);
     let size = (
         compiled.num_variables(),
@@ -154,6 +176,9 @@ pub fn polish(
     );
     let dt = s.step_durations();
     let mut states: Vec<KnotState> = Vec::new();
+    // Box arrival velocities per knot: the LP's, unless the tail moved the box.
+    let mut arrivals = admm.box_arrival.clone();
+    let mut coupled_from = None;
     let mut status = NlpStatus::Optimal;
     let mut failed_knot = None;
     let mut iterations = 0;
@@ -213,14 +238,8 @@ pub fn polish(
                     .collect();
                 nb.speed_from(k, &states[t - 1], dt[t - 1], &free_both);
             }
+            track_pose(&mut nb, k, &target);
             let kv = nb.knots[k].clone();
-            for (l, pts) in kv.points.iter().enumerate() {
-                for (j, p) in pts.iter().enumerate() {
-                    for c in 0..3 {
-                        nb.track(p[c], target.points[l][j][c], 1.0);
-                    }
-                }
-            }
             nb.add_proximal();
             let compiled = CompiledNlp::new(&nb.model);
             let sol = backend.solve(&compiled, if warm { &warm_settings } else { settings });
@@ -270,6 +289,22 @@ pub fn polish(
             }
         }
         let (worst, st, st_status) = best.expect("at least one attempt");
+        if worst > TOLERANCE && failed_knot.is_none() && scope == PolishScope::UntilFirstFailure {
+            // The box held where the fixed-mode LP put it may be out of the
+            // legs' reach: solve the rest of the horizon as one coupled NLP
+            // in which the box moves by its dynamics.
+            let tail = polish_tail(s, world, admm, backend, settings, &states, t);
+            iterations += tail.iterations;
+            time_limits += tail.time_limits;
+            if let Some(done) = tail.solved {
+                states.truncate(done.from);
+                states.extend(done.states);
+                arrivals.truncate(done.from);
+                arrivals.extend(done.arrivals);
+                coupled_from = Some(done.from);
+                break;
+            }
+        }
         if worst > TOLERANCE && failed_knot.is_none() {
             failed_knot = Some(t);
             status = if st_status.converged() {
@@ -280,7 +315,7 @@ pub fn polish(
         }
         states.push(st);
     }
-    let violation_after = evaluate(&reference_model, &states, admm);
+    let violation_after = evaluate(&reference_model, &states, &arrivals);
     PolishOutcome {
         status,
         failed_knot,
@@ -288,8 +323,139 @@ pub fn polish(
         violation_before,
         violation_after,
         iterations,
+        coupled_from,
         time_limits,
         seconds: clock.elapsed().as_secs_f64(),
         size,
     }
+}
+
+/// Knots before a failed one that the coupled tail also re-solves, so that
+/// their forces can move the box the failed knot needs (knot 0, where the box
+/// starts at rest, is never re-solved).
+const TAIL_BACK: usize = 2;
+
+/// Most knots a coupled tail may span: its NLP grows with every knot, and
+/// its solver iterations cost more than the knots' own (wide-truck's tail of
+/// 14 knots of 4 units: 140 iterations in 346 s, then the wall-clock limit,
+/// far from feasible; heavy-box's of 6 knots: 870 iterations in 74 s).
+const MAX_TAIL_KNOTS: usize = 8;
+
+/// A coupled tail that reached tolerance.
+struct SolvedTail {
+    /// Its first knot.
+    from: usize,
+    /// States of that knot and every later one.
+    states: Vec<KnotState>,
+    /// Their box arrival velocities.
+    arrivals: Vec<Vec<[f64; 3]>>,
+}
+
+/// What [`polish_tail`] did.
+struct TailOutcome {
+    solved: Option<SolvedTail>,
+    iterations: usize,
+    time_limits: usize,
+}
+
+/// The rest of the horizon from `failed − TAIL_BACK` in one NLP with the
+/// couplings of the reference model (box dynamics, speed limits): the box
+/// positions and contact forces are free, the knots before it are held at
+/// their polished states `done`. Each knot's points track their ADMM pose.
+/// Not tried when the tail would span more than [`MAX_TAIL_KNOTS`], or when
+/// every box rests from its first knot to the failed one (hardware-lift's
+/// knot 3, the box on its shelf: eight tails, 35 s, none feasible).
+fn polish_tail(
+    s: &Scenario,
+    world: &World,
+    admm: &AdmmOutcome,
+    backend: &dyn NlpBackend,
+    settings: &NlpSettings,
+    done: &[KnotState],
+    failed: usize,
+) -> TailOutcome {
+    let from = failed.saturating_sub(TAIL_BACK).max(1).min(failed);
+    let mut out = TailOutcome {
+        solved: None,
+        iterations: 0,
+        time_limits: 0,
+    };
+    let t_n = admm.modes.len();
+    // Only a box that moves somewhere in from..=failed can be placed
+    // otherwise by the tail; resting boxes stay where they are.
+    let box_moves = admm.modes[from..=failed]
+        .iter()
+        .any(|m| m.box_modes.iter().any(|&b| b != BoxMode::Stable));
+    if from == 0 || t_n - from > MAX_TAIL_KNOTS || !box_moves {
+        return out;
+    }
+    let mut nb = NlpBuilder::new(s, world);
+    nb.coupled = true;
+    nb.friction_pyramid = true;
+    for (t, modes) in admm.modes.iter().enumerate() {
+        let start = if t < failed {
+            done[t].clone()
+        } else {
+            guess(admm, t)
+        };
+        nb.add_knot(t, modes, &start);
+    }
+    nb.add_couplings(&admm.modes, &admm.box_velocity, &admm.box_arrival);
+    for (t, st) in done.iter().enumerate().take(from) {
+        nb.hold_knot(t, st, &admm.box_arrival[t]);
+    }
+    for t in from..t_n {
+        track_pose(&mut nb, t, &guess(admm, t));
+    }
+    nb.add_proximal();
+    let mut warm = false;
+    let mut best = f64::INFINITY;
+    for _ in 0..=MAX_RESTARTS {
+        let compiled = CompiledNlp::new(&nb.model);
+        let run = NlpSettings {
+            warm_start: warm,
+            ..settings.clone()
+        };
+        let sol = backend.solve(&compiled, &run);
+        out.iterations += sol.iterations;
+        out.time_limits += usize::from(sol.status == NlpStatus::TimeLimit);
+        let worst = violations(&nb.model, &sol.x)
+            .into_iter()
+            .fold(0.0, f64::max);
+        if std::env::var("LIMMS_DEBUG").is_ok() {
+            eprintln!(
+                "polish knots {from}-{} coupled{}: {:?} it {} {:.2}s worst {worst:.2e}",
+                t_n - 1,
+                if warm { " (warm)" } else { "" },
+                sol.status,
+                sol.iterations,
+                sol.seconds
+            );
+        }
+        if worst <= TOLERANCE {
+            let states = nb.knots[from..].iter().map(|kv| kv.read(&sol.x)).collect();
+            let arrivals = nb.knots[from..]
+                .iter()
+                .map(|kv| {
+                    kv.box_arrival
+                        .iter()
+                        .map(|a| a.map_or([0.0; 3], |a| a.map(|v| sol.x[v.index()])))
+                        .collect()
+                })
+                .collect();
+            out.solved = Some(SolvedTail {
+                from,
+                states,
+                arrivals,
+            });
+            break;
+        }
+        if worst > REFINE_BELOW || worst >= best {
+            break;
+        }
+        best = worst;
+        warm = true;
+        nb.model.initial = sol.x;
+    }
+    out
 }

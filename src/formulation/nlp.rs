@@ -192,6 +192,40 @@ impl KnotVars {
 }
 
 impl KnotVars {
+    /// Every variable of the knot, polish's box velocities and arrivals included.
+    pub fn variables(&self) -> Vec<Var> {
+        let mut out = Vec::new();
+        let boxes = self.box_position.iter().copied();
+        let velocities = self
+            .box_velocity
+            .iter()
+            .chain(&self.box_arrival)
+            .flatten()
+            .copied();
+        let links = self.axes.iter().chain(&self.bends).flatten().copied();
+        let points = self.points.iter().flatten().copied();
+        let contacts = self
+            .forces
+            .values()
+            .chain(self.latch_moments.values())
+            .copied();
+        for v in boxes
+            .chain(velocities)
+            .chain(links)
+            .chain(points)
+            .chain(contacts)
+        {
+            out.extend(v);
+        }
+        for (a, b) in self.planes.values() {
+            out.extend(a);
+            out.push(*b);
+        }
+        out
+    }
+}
+
+impl KnotVars {
     /// Writes a knot's values into a solution vector (the inverse of [`KnotVars::read`]);
     /// `arrival` gives the box arrival velocities where the knot has them.
     pub fn write(&self, st: &KnotState, arrival: &[[f64; 3]], x: &mut [f64]) {
@@ -830,6 +864,20 @@ impl<'a> NlpBuilder<'a> {
                     self.model.eq(e - value[c], fam(Family::Dynamics));
                 }
             }
+        }
+    }
+
+    /// Fixes every variable of knot `k` at its value in `st` (box arrival
+    /// velocities at `arrival`): a polished knot that later knots start from.
+    pub fn hold_knot(&mut self, k: usize, st: &KnotState, arrival: &[[f64; 3]]) {
+        let kv = &self.knots[k];
+        let mut x = self.model.initial.clone();
+        kv.write(st, arrival, &mut x);
+        for v in kv.variables() {
+            let i = v.index();
+            self.model.lower[i] = x[i];
+            self.model.upper[i] = x[i];
+            self.model.initial[i] = x[i];
         }
     }
 

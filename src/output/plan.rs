@@ -183,6 +183,10 @@ pub struct PolishSection {
     pub violation_after: BTreeMap<String, f64>,
     /// Solver iterations.
     pub iterations: usize,
+    /// The first knot of the coupled tail, when knot-by-knot polish failed
+    /// there and the rest of the horizon was solved as one NLP.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coupled_from: Option<usize>,
 }
 
 /// Sizes and timings of the run.

@@ -159,6 +159,7 @@ fn envelope(scenario: Scenario, steps: Vec<Step>) -> Plan {
             violation_before: BTreeMap::new(),
             violation_after: BTreeMap::new(),
             iterations: 0,
+            coupled_from: None,
         },
         stats: Stats {
             mip_solver: String::new(),

@@ -21,6 +21,7 @@ mod mujoco;
 mod outputs;
 mod paper_plans;
 mod paper_scenarios;
+mod polish;
 mod precheck;
 mod scenario_input;
 mod solver_faults;
