@@ -9,8 +9,8 @@
 //! at the LP values, and exact speed limits relative to the knot before. Each
 //! knot stays close to its ADMM pose. When a knot stays infeasible (the box
 //! held where the LP put it is out of the legs' reach, say), the rest of the
-//! horizon from two knots before it (at most 8 knots, a box moving in
-//! them) is solved as one NLP with the couplings (box dynamics, speed
+//! horizon from two knots before it (at most 24 unit-knots, a box moving
+//! in them) is solved as one NLP with the couplings (box dynamics, speed
 //! limits), box and forces free, the knots before held at their polished
 //! states. The result is checked
 //! against one reference model over the whole horizon that holds the
@@ -335,11 +335,14 @@ pub fn polish(
 /// starts at rest, is never re-solved).
 const TAIL_BACK: usize = 2;
 
-/// Most knots a coupled tail may span: its NLP grows with every knot, and
-/// its solver iterations cost more than the knots' own (wide-truck's tail of
-/// 14 knots of 4 units: 140 iterations in 346 s, then the wall-clock limit,
-/// far from feasible; heavy-box's of 6 knots: 870 iterations in 74 s).
-const MAX_TAIL_KNOTS: usize = 8;
+/// Most unit-knots (knots × units) a coupled tail may span: its NLP grows
+/// with both, and its solver iterations cost more than the knots' own
+/// together. With 4 units: heavy-box's passing tail of 6 knots took 870
+/// iterations in 67–74 s; wide-truck's of 14 knots ran 140 iterations in
+/// 346 s to the wall-clock limit, far from feasible, and one of 7 knots 284
+/// iterations in 300 s (beside another job). One unit's tails of 7 knots
+/// took 0.1–11 s.
+const MAX_TAIL_UNIT_KNOTS: usize = 24;
 
 /// A coupled tail that reached tolerance.
 struct SolvedTail {
@@ -362,7 +365,7 @@ struct TailOutcome {
 /// couplings of the reference model (box dynamics, speed limits): the box
 /// positions and contact forces are free, the knots before it are held at
 /// their polished states `done`. Each knot's points track their ADMM pose.
-/// Not tried when the tail would span more than [`MAX_TAIL_KNOTS`], or when
+/// Not tried when the tail would span more than [`MAX_TAIL_UNIT_KNOTS`], or when
 /// every box rests from its first knot to the failed one (hardware-lift's
 /// knot 3, the box on its shelf: eight tails, 35 s, none feasible).
 fn polish_tail(
@@ -386,7 +389,7 @@ fn polish_tail(
     let box_moves = admm.modes[from..=failed]
         .iter()
         .any(|m| m.box_modes.iter().any(|&b| b != BoxMode::Stable));
-    if from == 0 || t_n - from > MAX_TAIL_KNOTS || !box_moves {
+    if from == 0 || (t_n - from) * s.units.count > MAX_TAIL_UNIT_KNOTS || !box_moves {
         return out;
     }
     let mut nb = NlpBuilder::new(s, world);
