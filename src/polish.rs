@@ -12,10 +12,9 @@
 //! horizon from two knots before it (at most 24 unit-knots, a box moving
 //! in them) is solved as one NLP with the couplings (box dynamics, speed
 //! limits), box and forces free, the knots before held at their polished
-//! states. The result is checked
-//! against one reference model over the whole horizon that holds the
-//! constraints of both sides; its violation is reported before (at the ADMM
-//! iterate) and after.
+//! states. The result is checked against one reference model over the whole
+//! horizon that holds the constraints of both sides; its violation is
+//! reported before (at the ADMM iterate) and after.
 
 use crate::admm::AdmmOutcome;
 use crate::formulation::nlp::{KnotState, NlpBuilder};
@@ -107,14 +106,20 @@ fn guess(admm: &AdmmOutcome, t: usize) -> KnotState {
     g
 }
 
-/// The whole-horizon reference model (all constraints of both sides) and a
-/// function writing knot states into its variable vector.
-fn reference<'a>(s: &'a Scenario, world: &'a World, admm: &AdmmOutcome) -> NlpBuilder<'a> {
+/// The whole-horizon model with all constraints of both sides (the
+/// reference that measures violations, and the coupled tail's NLP), its
+/// knots started from `starts` (indexed by knot).
+fn whole_horizon<'a>(
+    s: &'a Scenario,
+    world: &'a World,
+    admm: &AdmmOutcome,
+    starts: &[KnotState],
+) -> NlpBuilder<'a> {
     let mut nb = NlpBuilder::new(s, world);
     nb.coupled = true;
     nb.friction_pyramid = true;
     for (t, modes) in admm.modes.iter().enumerate() {
-        nb.add_knot(t, modes, &guess(admm, t));
+        nb.add_knot(t, modes, &starts[t]);
     }
     nb.add_couplings(&admm.modes, &admm.box_velocity, &admm.box_arrival);
     nb
@@ -165,8 +170,8 @@ pub fn polish(
     scope: PolishScope,
 ) -> PolishOutcome {
     let clock = std::time::Instant::now();
-    let reference_model = reference(s, world, admm);
     let before: Vec<KnotState> = (0..admm.modes.len()).map(|t| guess(admm, t)).collect();
+    let reference_model = whole_horizon(s, world, admm, &before);
     let violation_before = evaluate(&reference_model, &before, &admm.box_arrival);
     let compiled = CompiledNlp::new(&reference_model.model);
     let size = (
@@ -184,7 +189,7 @@ pub fn polish(
     let mut iterations = 0;
     let mut time_limits = 0;
     for (t, modes) in admm.modes.iter().enumerate() {
-        let g = guess(admm, t);
+        let g = before[t].clone();
         if failed_knot.is_some() && scope == PolishScope::UntilFirstFailure {
             states.push(g);
             continue;
@@ -293,7 +298,8 @@ pub fn polish(
             // The box held where the fixed-mode LP put it may be out of the
             // legs' reach: solve the rest of the horizon as one coupled NLP
             // in which the box moves by its dynamics.
-            let tail = polish_tail(s, world, admm, backend, settings, &states, t);
+            debug_assert_eq!(states.len(), t, "every knot before t is done");
+            let tail = polish_tail(s, world, admm, backend, settings, &before, &states);
             iterations += tail.iterations;
             time_limits += tail.time_limits;
             if let Some(done) = tail.solved {
@@ -364,7 +370,8 @@ struct TailOutcome {
 /// The rest of the horizon from `failed − TAIL_BACK` in one NLP with the
 /// couplings of the reference model (box dynamics, speed limits): the box
 /// positions and contact forces are free, the knots before it are held at
-/// their polished states `done`. Each knot's points track their ADMM pose.
+/// their polished states `done` (every knot before the failed one). Each
+/// knot's points track their ADMM pose in `guesses`.
 /// Not tried when the tail would span more than [`MAX_TAIL_UNIT_KNOTS`], or when
 /// every box rests from its first knot to the failed one (hardware-lift's
 /// knot 3, the box on its shelf: eight tails, 35 s, none feasible).
@@ -374,9 +381,11 @@ fn polish_tail(
     admm: &AdmmOutcome,
     backend: &dyn NlpBackend,
     settings: &NlpSettings,
+    guesses: &[KnotState],
     done: &[KnotState],
-    failed: usize,
 ) -> TailOutcome {
+    // The knot that failed is the first one not done.
+    let failed = done.len();
     let from = failed.saturating_sub(TAIL_BACK).max(1).min(failed);
     let mut out = TailOutcome {
         solved: None,
@@ -392,23 +401,13 @@ fn polish_tail(
     if from == 0 || (t_n - from) * s.units.count > MAX_TAIL_UNIT_KNOTS || !box_moves {
         return out;
     }
-    let mut nb = NlpBuilder::new(s, world);
-    nb.coupled = true;
-    nb.friction_pyramid = true;
-    for (t, modes) in admm.modes.iter().enumerate() {
-        let start = if t < failed {
-            done[t].clone()
-        } else {
-            guess(admm, t)
-        };
-        nb.add_knot(t, modes, &start);
-    }
-    nb.add_couplings(&admm.modes, &admm.box_velocity, &admm.box_arrival);
+    let starts: Vec<KnotState> = done.iter().chain(&guesses[failed..]).cloned().collect();
+    let mut nb = whole_horizon(s, world, admm, &starts);
     for (t, st) in done.iter().enumerate().take(from) {
         nb.hold_knot(t, st, &admm.box_arrival[t]);
     }
-    for t in from..t_n {
-        track_pose(&mut nb, t, &guess(admm, t));
+    for (t, target) in guesses.iter().enumerate().skip(from) {
+        track_pose(&mut nb, t, target);
     }
     nb.add_proximal();
     let mut warm = false;
