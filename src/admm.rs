@@ -657,8 +657,9 @@ fn until_first_solution(settings: &MipSettings) -> MipSettings {
 }
 
 /// A start for the first MIP from the smallest team that can do the job:
-/// the MIP with units k.. parked, for k from the smallest team the pre-checks
-/// allow up to one less than the whole team. Returns the first solution (a
+/// the MIP with units k.. parked, for k from [`crate::precheck::seed_team`]
+/// (the smallest team the pre-checks allow, raised to what a first lift
+/// needs) up to one less than the whole team. Returns the first solution (a
 /// feasible point of the full MIP, as parked units are merely idle) and the
 /// seconds spent.
 fn seed_from_smaller_team(
@@ -669,7 +670,7 @@ fn seed_from_smaller_team(
     stop: &std::sync::atomic::AtomicBool,
 ) -> (Option<Vec<f64>>, f64) {
     let mut seconds = 0.0;
-    for k in crate::precheck::smallest_team(s)..s.units.count {
+    for k in crate::precheck::seed_team(s)..s.units.count {
         if stop.load(std::sync::atomic::Ordering::Relaxed) {
             break;
         }

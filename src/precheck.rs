@@ -33,6 +33,70 @@ pub fn smallest_team(s: &Scenario) -> usize {
         .unwrap_or(s.units.count)
 }
 
+/// The team the first-solution search starts with (the MIP seeded with the
+/// other units parked): [`smallest_team`], raised to [`lifting_team`]. A
+/// heuristic for speed only: a team too small for any plan costs one seed
+/// solve to its time limit, and the search then tries a larger one.
+pub fn seed_team(s: &Scenario) -> usize {
+    let world = World::new(s);
+    smallest_team(s)
+        .max(lifting_team(s, &world))
+        .min(s.units.count)
+}
+
+/// A lower estimate of the units that can first move a box off its start,
+/// over every box whose goal lies elsewhere (0 when none must move).
+///
+/// A stable box gets no force, so the first knot at which it moves finds it
+/// at its start, held by the side-face contacts alone. Carried as a
+/// quadruped it needs 4 legs (one per side face). Held by arms, each arm is
+/// a chain of units from an environment anchor to a face centre, so it needs
+/// ⌈d / chain length⌉ units for the shortest anchor-to-face distance d; and
+/// one chain on a side face, which holds at least the box's weight at a
+/// lever of half the box's width, balances that moment through its latch
+/// only if half-width × weight ≤ `latch_moment_max`, else two chains on
+/// opposite faces are needed.
+pub fn lifting_team(s: &Scenario, world: &World) -> usize {
+    let chain = chain_length(&s.robot);
+    let mut team = 0;
+    for (i, b) in s.boxes.iter().enumerate() {
+        if world.goals[i].contains(b.start, 1e-9) {
+            continue;
+        }
+        let mut options = Vec::new();
+        if forbidden_throughout(s, i, BoxMode::QuadrupedBody).is_none() {
+            options.push(BOX_FACES);
+        }
+        if forbidden_throughout(s, i, BoxMode::Manipulated).is_none() && !s.anchors.is_empty() {
+            let mut nearest = f64::INFINITY;
+            let mut lever = f64::INFINITY;
+            for face in 0..BOX_FACES {
+                let o = crate::model::face_offset(b.size, face);
+                let centre: [f64; 3] = std::array::from_fn(|k| b.start[k] + o[k]);
+                lever = lever.min((o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt());
+                for a in &s.anchors {
+                    let d: f64 = (0..3)
+                        .map(|k| (a.position[k] - centre[k]).powi(2))
+                        .sum::<f64>()
+                        .sqrt();
+                    nearest = nearest.min(d);
+                }
+            }
+            let per_chain = ((nearest - 1e-9) / chain).ceil().max(1.0) as usize;
+            let weight = b.mass * s.limits.gravity;
+            let chains = if lever * weight > s.limits.latch_moment_max + 1e-9 {
+                2
+            } else {
+                1
+            };
+            options.push(per_chain * chains);
+        }
+        // Neither mode allowed: the precheck or the solver explains why.
+        team = team.max(options.into_iter().min().unwrap_or(0));
+    }
+    team
+}
+
 fn load(s: &Scenario, world: &World) -> Result<()> {
     let fmax = s.limits.force_max;
     let units = s.units.count;

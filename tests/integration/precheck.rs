@@ -192,6 +192,28 @@ fn smallest_team_counts_the_units_a_lift_needs() {
     assert_eq!(team("heavy-box"), 4);
 }
 
+/// The first-solution search starts with the team a first lift needs: in
+/// wide-truck one unit cannot reach the box from a wall (1.13 m > 0.986 m)
+/// and one chain cannot balance it through its latch (0.15 m × 4.9 N >
+/// 0.5 N·m), so two chains of two; in light-box one unit reaches, but the
+/// same moment needs two arms; a quadruped needs four.
+#[test]
+fn seed_team_counts_the_units_a_first_lift_needs() {
+    let team = |name: &str| {
+        let b = builtin(name).unwrap();
+        limms::precheck::seed_team(&Scenario::from_toml(b.toml, b.name).unwrap())
+    };
+    assert_eq!(team("wide-truck"), 4);
+    assert_eq!(team("light-box"), 2);
+    assert_eq!(team("heavy-box"), 4);
+    assert_eq!(team("hardware-lift"), 1);
+    // Twin: with a latch that balances 0.74 N·m, one chain (of two) lifts it.
+    let b = builtin("wide-truck").unwrap();
+    let mut s = Scenario::from_toml(b.toml, b.name).unwrap();
+    s.limits.latch_moment_max = 1.0;
+    assert_eq!(limms::precheck::seed_team(&s), 2);
+}
+
 /// `limits.box_speed`: the box moves at most v_box·Δt per step, so a goal
 /// 1 m from the start needs v_box ≥ 1 m / 2 s = 0.5 m/s.
 #[test]
