@@ -414,8 +414,13 @@ fn polish_tail(
     let mut best = f64::INFINITY;
     for _ in 0..=MAX_RESTARTS {
         let compiled = CompiledNlp::new(&nb.model);
+        // The knots' own time limit for each knot of the tail (a safety net,
+        // as for the whole-horizon ADMM NLP): the iteration limit ends the
+        // solve, so the tail does not depend on the machine's speed.
+        // (wide-truck's first tail of 6 knots ran 220 iterations in 300 s.)
         let run = NlpSettings {
             warm_start: warm,
+            time_limit: settings.time_limit * (t_n - from) as f64,
             ..settings.clone()
         };
         let sol = backend.solve(&compiled, &run);

@@ -932,7 +932,8 @@ impl Builder<'_> {
     /// per end and target class: p_end = Σ_w z_W,w·a_w when Σ_w z_W,w = 1
     /// (walls), p_end = p_B + Σ_s z_S,s·o_s when Σ_s z_S,s = 1 (box b), and
     /// one set of rows per pair of unit ends for chains (either direction,
-    /// arm or leg).
+    /// arm or leg). A unit latched to a box face keeps its other end on the
+    /// face's outer side.
     fn latching(&mut self) {
         let (t_n, l_n, b_n) = (self.horizon, self.units(), self.boxes());
         let lengths = self.s.robot.link_lengths.clone();
@@ -988,6 +989,22 @@ impl Builder<'_> {
                             }
                             implies_zero(&mut self.m, at, active.clone(), mm);
                             implies_zero(&mut self.m, inward, active.clone(), mm);
+                        }
+                        // The unit's other end stays on the outer side of
+                        // the face it is latched to: n_s·(p_other − p_B) ≥
+                        // n_s·o_s, one row of the NLP's (linear) unit–box
+                        // separation of a latched pair. Without it the MIP
+                        // routes a chain from one wall round the box to the
+                        // far face, which no NLP can untangle. (All frames:
+                        // seven rows per binary, and wide-truck's first
+                        // solution went from 141 s to none in 120 s.)
+                        let other = self.v.point[l][t][e.other().frame()];
+                        for &(face, var) in &conns {
+                            let n = FACE_NORMALS[face];
+                            let o = face_offset(size, face);
+                            let outer = n[0] * o[0] + n[1] * o[1] + n[2] * o[2];
+                            let depth = outer - (dot_var(n, other) - dot_var(n, pb));
+                            implies_le(&mut self.m, depth, Expr::from(var), mm);
                         }
                     }
                 }

@@ -8,6 +8,22 @@ use std::time::{Duration, Instant};
 
 use crate::common::{assert_no_temp_files, temp_dir};
 
+/// tests/fixtures/scenario-logic.toml with its goal required and raised
+/// (box centre z in [0.75, 1.05]: the box must be lifted), written to
+/// `dir`: its first ADMM iterate does not pass the checker (its polish
+/// leaves 4.6e-2 in the limms configuration, 1.9e-2 in the paper's), and
+/// an iteration takes a few seconds.
+fn lift_variant(dir: &std::path::Path) -> std::path::PathBuf {
+    let text = include_str!("../fixtures/scenario-logic.toml")
+        .replace("required = false", "required = true")
+        .replace("min = [0.4, -0.3, 0.0]", "min = [0.4, -0.3, 0.6]")
+        .replace("max = [1.0, 0.3, 0.6]", "max = [1.0, 0.3, 1.2]");
+    std::fs::create_dir_all(dir).unwrap();
+    let path = dir.join("lift.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
 #[test]
 fn sigint_writes_the_best_plan_so_far_and_exits_5() {
     let dir = temp_dir("sigint");
@@ -66,27 +82,34 @@ fn sigint_writes_the_best_plan_so_far_and_exits_5() {
 /// `--max-time`: once the budget is spent the run ends after its ADMM
 /// iteration in progress, like Ctrl-C — the best plan so far, whole, marked
 /// `"complete": false` with `"stopped_early": "time_budget"`, exit 5. With
-/// 0.1 s, the budget is gone before iteration 0 ends (hardware-lift needs
-/// several iterations to plan), so exactly one iteration runs.
+/// 0.1 s, the budget is gone before iteration 0 ends (the lift variant's
+/// first iterate does not plan), so exactly one iteration runs.
 #[test]
 fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
     let dir = temp_dir("max-time");
-    let out = dir.to_str().unwrap();
-    let (code, stdout, stderr) =
-        crate::common::limms(&["plan", "hardware-lift", "--max-time", "0.1", "--out", out]);
+    let scenario = lift_variant(&dir.join("input"));
+    let out = dir.join("out");
+    let (code, stdout, stderr) = crate::common::limms(&[
+        "plan",
+        scenario.to_str().unwrap(),
+        "--max-time",
+        "0.1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(code, 5, "{stdout}\n{stderr}");
     assert!(
         stderr.contains("time budget (--max-time) spent"),
         "{stderr}"
     );
     assert!(stdout.contains("(stopped: time budget spent)"), "{stdout}");
-    let text = std::fs::read_to_string(dir.join("plan.json")).expect("plan.json written");
+    let text = std::fs::read_to_string(out.join("plan.json")).expect("plan.json written");
     let plan: serde_json::Value = serde_json::from_str(&text).expect("plan.json is whole");
     assert_eq!(plan["complete"], serde_json::Value::Bool(false));
     assert_eq!(plan["stopped_early"], "time_budget");
     assert_eq!(plan["admm"]["iterations"].as_array().map(Vec::len), Some(1));
-    assert!(plan["steps"].as_array().is_some_and(|s| s.len() == 8));
-    assert_no_temp_files(&dir);
+    assert!(plan["steps"].as_array().is_some_and(|s| s.len() == 3));
+    assert_no_temp_files(&out);
     let _ = std::fs::remove_dir_all(&dir);
 
     // A budget that is not a positive number of seconds is refused.
@@ -102,15 +125,17 @@ fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
 
 /// `bench --compare paper --max-time`: runs cut by the budget are labelled
 /// `time budget` in the table and the JSON, and a ratio of runs that made no
-/// plan says so. (The tiny logic-seed scenario needs more than its first
-/// iteration to plan, so 0.1 s cuts both runs after it.)
+/// plan says so. (The lift variant of the tiny logic-seed scenario needs
+/// more than its first iteration to plan in both configurations, so 0.1 s
+/// cuts both runs after it.)
 #[test]
 fn bench_reports_runs_cut_by_their_time_budget() {
     let dir = temp_dir("bench-max-time");
     let json = dir.join("bench.json");
+    let scenario = lift_variant(&dir);
     let (code, stdout, stderr) = crate::common::limms(&[
         "bench",
-        "tests/fixtures/scenario-logic.toml",
+        scenario.to_str().unwrap(),
         "--compare",
         "paper",
         "--max-time",
@@ -185,8 +210,8 @@ fn a_stop_before_the_first_mip_solution_is_reported_as_such() {
 
 /// A stop raised while the iteration that plans is being polished stops
 /// nothing: the plan that passes the checker is returned complete.
-/// hardware-lift's first iterate that passes is its 9th (iteration 8), and
-/// the stop is raised as that iterate is offered for polish.
+/// hardware-lift's first iterate passes (iteration 0), and the stop is
+/// raised as that iterate is offered for polish.
 #[test]
 fn a_stop_during_the_iteration_that_plans_leaves_the_plan_complete() {
     use limms::progress::{Progress, Stage};
@@ -196,7 +221,7 @@ fn a_stop_during_the_iteration_that_plans_leaves_the_plan_complete() {
     let settings = limms::planner::PlanSettings::default();
     let p = limms::planner::plan(&s, &settings, &stop, &mut |e| {
         if let Progress::Stage {
-            iteration: 8,
+            iteration: 0,
             stage: Stage::Iterate,
         } = e
         {
@@ -204,7 +229,7 @@ fn a_stop_during_the_iteration_that_plans_leaves_the_plan_complete() {
         }
     })
     .expect("hardware-lift plans");
-    assert_eq!(p.admm.iterations.len(), 9);
+    assert_eq!(p.admm.iterations.len(), 1);
     assert!(stop.load(Ordering::SeqCst), "the stop was raised");
     assert!(p.check.passed, "max violation {}", p.check.max_violation);
     assert!(p.complete);

@@ -946,6 +946,34 @@ fn capacity_each_unit_end_holds_at_most_one_connection() {
     );
 }
 
+/// A unit latched to a face keeps its other end on the outer side of the
+/// face's plane (a row of the NLP's linear unit–box separation of a latched
+/// pair): u1 on w1 leads u0, whose tip holds the −x face (plane x = 0.55,
+/// outer side x ≤ 0.55) and whose base meets u1's tip. That base at
+/// x = 0.65, inside the box's slab (above it: z is free), is excluded; at
+/// x = 0.3 it is not.
+#[test]
+fn latched_unit_keeps_its_other_end_on_the_outer_side_of_its_face() {
+    let s = base(2);
+    let base_at = |x: f64| {
+        move |v: &MipVars| {
+            let mut f = arm_on_wall(v, T, 1, Base, W1);
+            f.push(on(um(v, 0, T, UnitMode::AddArm)));
+            f.push(on(anchor(v, T, 0, Tip, MX, Arm)));
+            f.push(on(chain(v, T, 1, Tip, 0, Base, Arm)));
+            f.push((v.point[0][T][0][0], x));
+            f
+        }
+    };
+    let (behind, in_front) = (base_at(0.65), base_at(0.3));
+    check_pairs(
+        "outer side of the latched face",
+        &s,
+        &[("other end behind the face plane", &behind)],
+        &[("other end in front of it", &in_front)],
+    );
+}
+
 #[test]
 fn capacity_each_wall_anchor_holds_at_most_one_unit() {
     let s = base(2);

@@ -167,3 +167,75 @@ fn truck_jump_plan_lifts_with_an_arm_then_climbs_down_on_four_legs() {
     assert!(z(0) > 0.5 && z(p.steps.len() - 1) < 0.2, "{name}: heights");
     assert_put_down_in_the_goal(name, &s, &p);
 }
+
+/// The wall anchor that unit `u`'s chain hangs from at knot t: followed
+/// through its unit-to-unit latches (add-arms) to a unit on a wall anchor;
+/// returns the anchor and the number of units in the chain.
+fn chain_to_a_wall(p: &Plan, t: usize, u: usize) -> Option<(usize, usize)> {
+    let mut seen = vec![u];
+    let mut at = u;
+    loop {
+        let unit = &p.steps[t].units[at];
+        if let Some(anchor) = unit.connections.iter().find_map(|c| match c.to {
+            Target::WallAnchor { anchor } => Some(anchor),
+            _ => None,
+        }) {
+            return Some((anchor, seen.len()));
+        }
+        at = unit.connections.iter().find_map(|c| match c.to {
+            Target::Unit { unit, .. } if !seen.contains(&unit) => Some(unit),
+            _ => None,
+        })?;
+        seen.push(at);
+    }
+}
+
+/// Exp. 4: the truck is too wide for one unit to reach the box from a wall
+/// (1.13 m against a 0.986 m chain), so while the box is held each unit on
+/// it is an add-arm at the end of a chain of two or more units hanging from
+/// a wall anchor; two such chains, from the two walls, hold it together
+/// (one latch cannot balance it), and it ends in the goal on the ledge.
+#[test]
+fn wide_truck_plan_lifts_the_box_with_two_add_arm_chains() {
+    let name = "wide-truck";
+    let (s, p) = checked_plan(name);
+    let held: Vec<usize> = (0..p.steps.len())
+        .filter(|&t| p.steps[t].boxes[0].mode == BoxMode::Manipulated)
+        .collect();
+    assert!(!held.is_empty(), "{name}: the box is never held");
+    for &t in &held {
+        let holders: Vec<usize> = (0..p.steps[t].units.len())
+            .filter(|&u| {
+                p.steps[t].units[u].connections.iter().any(|c| {
+                    matches!(
+                        c.to,
+                        Target::BoxAnchor {
+                            contact: ContactKind::Arm,
+                            ..
+                        }
+                    )
+                })
+            })
+            .collect();
+        let mut walls = Vec::new();
+        for &u in &holders {
+            assert_eq!(
+                p.steps[t].units[u].mode,
+                UnitMode::AddArm,
+                "{name} knot {t}: unit {u} holds the box"
+            );
+            let (anchor, units) = chain_to_a_wall(&p, t, u)
+                .unwrap_or_else(|| panic!("{name} knot {t}: unit {u}'s chain reaches no wall"));
+            assert!(units >= 2, "{name} knot {t}: unit {u}'s chain");
+            walls.push(anchor);
+        }
+        walls.sort_unstable();
+        walls.dedup();
+        assert_eq!(walls.len(), 2, "{name} knot {t}: chains from {walls:?}");
+    }
+    assert!(
+        four_legged_knots(name, &p).is_empty(),
+        "{name}: no quadruped"
+    );
+    assert_put_down_in_the_goal(name, &s, &p);
+}

@@ -1,8 +1,8 @@
 //! The paper's 4-unit scenarios at the MIP level: the first MIP solution
 //! (relax-and-fix, as `limms plan` finds it) is a point of the full MIP and
 //! already shows the behaviour the scenario is about. The end-to-end plans
-//! of these scenarios do not yet fit the test suite (see README, "Paper
-//! scenarios").
+//! of these scenarios take minutes each; `paper_plans.rs` checks the plans
+//! `limms plan` wrote (see README, "Status").
 
 use limms::formulation::mip::MipFormulation;
 use limms::formulation::{BoxMode, ContactKind, StepModes, UnitMode};
@@ -23,8 +23,9 @@ fn first_solution(name: &str) -> (Scenario, MipFormulation, Vec<f64>) {
         node_limit: None,
         solution_limit: Some(1),
         // A safety net only: every window stops at its first solution, so
-        // the point found does not depend on the clock. wide-truck takes
-        // about 210 s with a second job on this 2-core machine.
+        // the point found does not depend on the clock. wide-truck's took
+        // about 210 s with a second job on this 2-core machine, and 79 s
+        // alone since latched units keep their other end outside the face.
         time_limit: 900.0,
         ..MipSettings::default()
     };

@@ -50,6 +50,25 @@ impl NlpBackend for NanNlp {
     }
 }
 
+/// A solver that stops on its iteration limit where it started (the MIP's
+/// relaxed-kinematics point, which no knot's constraints accept).
+struct Stalled;
+
+impl NlpBackend for Stalled {
+    fn name(&self) -> &'static str {
+        "stalled-stub"
+    }
+    fn solve(&self, problem: &CompiledNlp, _: &NlpSettings) -> NlpSolution {
+        NlpSolution {
+            status: NlpStatus::IterationLimit,
+            x: problem.expand(&problem.initial),
+            objective: 0.0,
+            iterations: 200,
+            seconds: 0.0,
+        }
+    }
+}
+
 /// Ripopt's point of every solve, under a status of the test's choosing.
 struct Reporting(NlpStatus);
 
@@ -101,15 +120,18 @@ fn consensus_with_a_knot_nlp_that_did_not_converge_is_not_convergence() {
         ..AdmmSettings::default()
     };
     let highs = limms::solve::highs::Highs;
-    let run_reporting = |status: NlpStatus| {
-        admm_on("hardware-lift", &highs, &Reporting(status), &settings).expect("hardware-lift runs")
-    };
-    let ok = run_reporting(NlpStatus::Optimal);
+    let ok = admm_on(
+        "hardware-lift",
+        &highs,
+        &Reporting(NlpStatus::Optimal),
+        &settings,
+    )
+    .expect("hardware-lift runs");
     assert!(ok.converged);
     assert_eq!(ok.history.len(), 1, "converged at iteration 0");
     // Knots whose point meets every constraint count as converged whatever
     // the status; the others stay failed.
-    let stuck = run_reporting(NlpStatus::IterationLimit);
+    let stuck = admm_on("hardware-lift", &highs, &Stalled, &settings).expect("hardware-lift runs");
     assert!(
         !stuck.converged,
         "residuals below 1e9, but knot NLPs that stopped on their iteration limit"
