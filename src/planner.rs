@@ -137,7 +137,9 @@ fn plan_until(
     // the checker.
     // Otherwise the iterate that got furthest (ties: the smaller violation,
     // then the later iterate) is polished over all knots as the best effort.
-    let mut best: Option<(AdmmOutcome, PolishOutcome)> = None;
+    // An iterate whose plan passes ranks above every one whose plan does not.
+    // The best iterate so far, with whether its plan passed the checker.
+    let mut best: Option<(AdmmOutcome, PolishOutcome, bool)> = None;
     let worst = |p: &PolishOutcome| p.violation_after.iter().cloned().fold(0.0, f64::max);
     let reach = |p: &PolishOutcome| p.failed_knot.unwrap_or(usize::MAX);
     let mut polish_seconds = 0.0;
@@ -161,11 +163,14 @@ fn plan_until(
             && worst(&pol) <= settings.check_tolerance
             && crate::check::check_plan(&assemble(s, o, &pol, None), settings.check_tolerance)
                 .passed;
-        let better = best
-            .as_ref()
-            .is_none_or(|(_, b)| (reach(&pol), -worst(&pol)) >= (reach(b), -worst(b)));
+        // A plan that passes beats one that does not, whatever their
+        // polish violations (a coupled tail can polish every knot and still
+        // fail the checker).
+        let better = best.as_ref().is_none_or(|(_, b, b_feasible)| {
+            (feasible, reach(&pol), -worst(&pol)) >= (*b_feasible, reach(b), -worst(b))
+        });
         if better {
-            best = Some((o.clone(), pol));
+            best = Some((o.clone(), pol, feasible));
         }
         planned |= feasible;
         feasible
@@ -197,7 +202,7 @@ fn plan_until(
     let interrupted = stop.load(Ordering::SeqCst);
     // A stop raised during the iteration that planned stopped nothing.
     let stopped_early = (interrupted && !planned).then(cause);
-    let (mut outcome, mut pol) = best.expect("ADMM offers every iterate");
+    let (mut outcome, mut pol, _) = best.expect("ADMM offers every iterate");
     // After Ctrl-C the best plan so far is returned as it is: the knots
     // after its first failed one keep their ADMM poses.
     if pol.failed_knot.is_some() && !interrupted {

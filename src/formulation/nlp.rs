@@ -787,6 +787,12 @@ impl<'a> NlpBuilder<'a> {
                     if modes[t].box_modes[b] != BoxMode::Stable {
                         self.eq3(vec3(v), vec3(a), Family::Dynamics);
                     }
+                    // ‖v⁻[t]‖ ≤ v_box (`limits.box_speed`, as the checker
+                    // applies it; v[t] is v⁻[t] or zero).
+                    if let Some(vb) = s.limits.box_speed {
+                        let a = vec3(a);
+                        self.model.le(dot3(&a, &a) - vb * vb, fam(Family::Speed));
+                    }
                 }
             }
         }

@@ -1,7 +1,9 @@
 //! The same scenario and settings give the same plan: every solve ends on a
 //! work limit (MIP nodes, NLP iterations), so two runs — here with 1 and 2
 //! worker threads for the per-knot NLPs — agree in every number but the
-//! timings.
+//! timings. Three ADMM iterations of throwing (a MIP, two LPs, the NLPs and
+//! each iterate's polish with its coupled tail) cover every kind of solve;
+//! the whole run (11 iterations, 141 s) would add nothing but time.
 
 use std::sync::atomic::AtomicBool;
 
@@ -10,7 +12,8 @@ use limms::scenario::Scenario;
 
 fn plan_with_threads(threads: usize) -> serde_json::Value {
     let s = Scenario::load("throwing").unwrap();
-    let settings = PlanSettings::default();
+    let mut settings = PlanSettings::default();
+    settings.admm.iterations = 3;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
