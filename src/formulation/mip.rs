@@ -1009,44 +1009,6 @@ impl Builder<'_> {
                     }
                 }
             }
-            // A unit is planar (its bend joints share one axis and its end
-            // twists turn the latches about the end links), so its two end
-            // links lie in one plane. With one end on anchor w (end link
-            // along n_w from a_w) and the other on face s of box b (along n_s
-            // from the face centre), the two lines are coplanar:
-            // (p_B + o_s − a_w)·(n_w × n_s) = 0 (nothing when n_w ∥ n_s).
-            for l in 0..l_n {
-                for e in End::BOTH {
-                    let walls: Vec<(usize, Var)> = self.v.wall[t]
-                        .iter()
-                        .filter(|c| c.0 == l && c.1 == e)
-                        .map(|c| (c.2, c.3))
-                        .collect();
-                    let faces: Vec<(usize, usize, Var)> = self.v.box_anchor[t]
-                        .iter()
-                        .filter(|c| c.unit == l && c.end == e.other())
-                        .map(|c| (c.box_index, c.face, c.var))
-                        .collect();
-                    for &(w, zw) in &walls {
-                        let a = &self.s.anchors[w];
-                        for &(b, face, zs) in &faces {
-                            let n = crate::model::cross(a.normal, FACE_NORMALS[face]);
-                            let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-                            if len < 1e-9 {
-                                continue;
-                            }
-                            let n = [n[0] / len, n[1] / len, n[2] / len];
-                            let size = self.s.boxes[b].size;
-                            let o = face_offset(size, face);
-                            let offset: f64 = (0..3).map(|k| n[k] * (o[k] - a.position[k])).sum();
-                            let e = dot_var(n, self.v.box_position[b][t]) + offset;
-                            let both = Expr::from(zw) + zs - 1.0;
-                            let m = mm + size.iter().cloned().fold(0.0, f64::max);
-                            implies_zero(&mut self.m, e, both, m);
-                        }
-                    }
-                }
-            }
             // Chains: the two ends coincide, and the two end links are
             // collinear and point away from each other.
             let mut pairs: std::collections::BTreeMap<(usize, usize, usize, usize), Vec<Var>> =
