@@ -137,8 +137,8 @@ fn plan_until(
     // the checker.
     // Otherwise the iterate that got furthest (ties: the smaller violation,
     // then the later iterate) is polished over all knots as the best effort.
-    // An iterate whose plan passes ranks above every one whose plan does not.
-    // The best iterate so far, with whether its plan passed the checker.
+    // An iterate whose plan passes ranks above every one whose plan does not:
+    // `best` keeps whether its plan passed the checker.
     let mut best: Option<(AdmmOutcome, PolishOutcome, bool)> = None;
     let worst = |p: &PolishOutcome| p.violation_after.iter().cloned().fold(0.0, f64::max);
     let reach = |p: &PolishOutcome| p.failed_knot.unwrap_or(usize::MAX);

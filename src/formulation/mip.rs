@@ -995,9 +995,10 @@ impl Builder<'_> {
                         // n_s·o_s, one row of the NLP's (linear) unit–box
                         // separation of a latched pair. Without it the MIP
                         // routes a chain from one wall round the box to the
-                        // far face, which no NLP can untangle. (All frames:
-                        // seven rows per binary, and wide-truck's first
-                        // solution went from 141 s to none in 120 s.)
+                        // far face, which no NLP can untangle. (With a row
+                        // for every frame, seven per binary, wide-truck's
+                        // first window found no solution in 120 s, beside a
+                        // second run; with this one row, 79 s alone.)
                         let other = self.v.point[l][t][e.other().frame()];
                         for &(face, var) in &conns {
                             let n = FACE_NORMALS[face];
