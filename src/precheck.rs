@@ -3,7 +3,7 @@
 
 use crate::error::{Error, Infeasibility};
 use crate::formulation::BoxMode;
-use crate::model::{chain_length, World, BOX_FACES};
+use crate::model::{chain_length, dot, sub, World, BOX_FACES};
 use crate::scenario::{GoalMode, RegionKind, RuleTarget, Scenario};
 use crate::Result;
 
@@ -73,13 +73,10 @@ pub fn lifting_team(s: &Scenario, world: &World) -> usize {
             for face in 0..BOX_FACES {
                 let o = crate::model::face_offset(b.size, face);
                 let centre: [f64; 3] = std::array::from_fn(|k| b.start[k] + o[k]);
-                lever = lever.min((o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt());
+                lever = lever.min(dot(o, o).sqrt());
                 for a in &s.anchors {
-                    let d: f64 = (0..3)
-                        .map(|k| (a.position[k] - centre[k]).powi(2))
-                        .sum::<f64>()
-                        .sqrt();
-                    nearest = nearest.min(d);
+                    let d = sub(a.position, centre);
+                    nearest = nearest.min(dot(d, d).sqrt());
                 }
             }
             let per_chain = ((nearest - 1e-9) / chain).ceil().max(1.0) as usize;

@@ -1002,8 +1002,7 @@ impl Builder<'_> {
                         let other = self.v.point[l][t][e.other().frame()];
                         for &(face, var) in &conns {
                             let n = FACE_NORMALS[face];
-                            let o = face_offset(size, face);
-                            let outer = n[0] * o[0] + n[1] * o[1] + n[2] * o[2];
+                            let outer = crate::model::dot(n, face_offset(size, face));
                             let depth = outer - (dot_var(n, other) - dot_var(n, pb));
                             implies_le(&mut self.m, depth, Expr::from(var), mm);
                         }

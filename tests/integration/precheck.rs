@@ -184,10 +184,7 @@ fn a_box_cannot_rise_without_anchors_or_four_units() {
 /// The smallest team the pre-checks allow seeds the first MIP.
 #[test]
 fn smallest_team_counts_the_units_a_lift_needs() {
-    let team = |name: &str| {
-        let b = builtin(name).unwrap();
-        limms::precheck::smallest_team(&Scenario::from_toml(b.toml, b.name).unwrap())
-    };
+    let team = |name: &str| limms::precheck::smallest_team(&Scenario::load(name).unwrap());
     assert_eq!(team("light-box"), 1);
     assert_eq!(team("heavy-box"), 4);
 }
@@ -199,17 +196,13 @@ fn smallest_team_counts_the_units_a_lift_needs() {
 /// same moment needs two arms; a quadruped needs four.
 #[test]
 fn seed_team_counts_the_units_a_first_lift_needs() {
-    let team = |name: &str| {
-        let b = builtin(name).unwrap();
-        limms::precheck::seed_team(&Scenario::from_toml(b.toml, b.name).unwrap())
-    };
+    let team = |name: &str| limms::precheck::seed_team(&Scenario::load(name).unwrap());
     assert_eq!(team("wide-truck"), 4);
     assert_eq!(team("light-box"), 2);
     assert_eq!(team("heavy-box"), 4);
     assert_eq!(team("hardware-lift"), 1);
     // Twin: with a latch that balances 0.74 N·m, one chain (of two) lifts it.
-    let b = builtin("wide-truck").unwrap();
-    let mut s = Scenario::from_toml(b.toml, b.name).unwrap();
+    let mut s = Scenario::load("wide-truck").unwrap();
     s.limits.latch_moment_max = 1.0;
     assert_eq!(limms::precheck::seed_team(&s), 2);
 }
