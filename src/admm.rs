@@ -691,6 +691,48 @@ fn seed_from_smaller_team(
     (None, seconds)
 }
 
+/// The first MIP start: from the smallest team that can do the job
+/// ([`seed_from_smaller_team`], with `grow_team`), else by relax-and-fix on
+/// a large model, else none (the loop then searches the whole model). Returns
+/// the start and the seconds spent.
+fn first_start(
+    s: &Scenario,
+    mip: &MipFormulation,
+    mip_backend: &dyn MipBackend,
+    settings: &AdmmSettings,
+    stop: &std::sync::atomic::AtomicBool,
+) -> (Option<Vec<f64>>, f64) {
+    let mut start = None;
+    let mut first_seconds = 0.0;
+    if settings.grow_team {
+        let (seed, seconds) =
+            seed_from_smaller_team(s, mip, mip_backend, &settings.first_mip, stop);
+        start = seed;
+        first_seconds = seconds;
+    }
+    if start.is_none() {
+        if let Some(rf) = RelaxAndFix::for_model(settings.relax_and_fix, &mip.model) {
+            let out = relax_and_fix(
+                &mip.model,
+                &mip.binaries_by_knot(),
+                rf.window,
+                mip_backend,
+                &until_first_solution(&settings.first_mip),
+                stop,
+            );
+            if std::env::var_os("LIMMS_DEBUG").is_some() {
+                eprintln!(
+                    "relax-and-fix, {} knot(s) per window: {} after {} solve(s) in {:.1} s",
+                    rf.window, out.status, out.solves, out.seconds
+                );
+            }
+            first_seconds += out.seconds;
+            start = out.values;
+        }
+    }
+    (start, first_seconds)
+}
+
 /// Runs ADMM. `stop` is polled between solver calls (Ctrl-C); when it is set the
 /// loop ends after the current call with what it has.
 #[allow(clippy::too_many_arguments)]
@@ -722,147 +764,154 @@ pub fn run(
     let mut nlp_scaled = vec![0.0; entries.len()];
     let mut weight = 0.0;
     let mut history = Vec::new();
-    let mut start: Option<Vec<f64>> = None;
     let mut states: Vec<KnotState> = Vec::new();
     let (mut mip_total, mut nlp_total) = (0.0, 0.0);
     let mut converged = false;
     let mut last_candidate: Option<AdmmOutcome> = None;
-    let mut first_seconds = 0.0;
     let mut position_residuals: Vec<f64> = Vec::new();
     let mut infeasible_knot = false;
-    if settings.grow_team {
-        let (seed, seconds) =
-            seed_from_smaller_team(s, mip, mip_backend, &settings.first_mip, stop);
-        start = seed;
-        first_seconds = seconds;
-    }
-    if start.is_none() {
-        if let Some(rf) = RelaxAndFix::for_model(settings.relax_and_fix, &mip.model) {
-            let out = relax_and_fix(
-                &mip.model,
-                &mip.binaries_by_knot(),
-                rf.window,
-                mip_backend,
-                &until_first_solution(&settings.first_mip),
-                stop,
-            );
-            if std::env::var_os("LIMMS_DEBUG").is_some() {
-                eprintln!(
-                    "relax-and-fix, {} knot(s) per window: {} after {} solve(s) in {:.1} s",
-                    rf.window, out.status, out.solves, out.seconds
-                );
-            }
-            first_seconds += out.seconds;
-            start = out.values;
-        }
-    }
-    for it in 0..settings.iterations.max(1) {
+    let (mut start, mut first_seconds) = first_start(s, mip, mip_backend, settings, stop);
+    'iterations: for it in 0..settings.iterations.max(1) {
         if !settings.warm_start {
             start = None;
         }
-        // MIP step: minimise f_obj + W·|var1 − var2 + w|₁.
-        for i in 0..entries.len() {
-            let c = nlp_scaled[i] - dual[i];
-            let (a, row) = aux[i];
-            mip.model.rows[row].lower = -c;
-            mip.model.rows[row + 1].lower = c;
-            mip.model.columns[a.index()].objective = base_objective[a.index()] + weight;
-        }
-        if let Some(x) = start.as_mut() {
-            for (i, e) in entries.iter().enumerate() {
+        let mut rows_added = false;
+        let (x, sol, search) = loop {
+            // MIP step: minimise f_obj + W·|var1 − var2 + w|₁.
+            for i in 0..entries.len() {
                 let c = nlp_scaled[i] - dual[i];
-                x[aux[i].0.index()] = (e.scale * x[e.mip.index()] - c).abs();
+                let (a, row) = aux[i];
+                mip.model.rows[row].lower = -c;
+                mip.model.rows[row + 1].lower = c;
+                mip.model.columns[a.index()].objective = base_objective[a.index()] + weight;
             }
-        }
-        progress(Progress::Stage {
-            iteration: it,
-            stage: Stage::Mip,
-        });
-        // Without a start, first find any solution (long limit, stop at the
-        // first), then improve it like every later iteration.
-        // A stop before any MIP solution leaves nothing to return.
-        let stopped = || {
-            stop.load(std::sync::atomic::Ordering::SeqCst)
-                .then(|| Error::Stopped {
-                    cause: EarlyStop::Interrupted,
-                    stage: "the search for a first MIP solution".into(),
-                })
-        };
-        if start.is_none() {
-            if let Some(e) = stopped() {
-                return Err(e);
+            if let Some(x) = start.as_mut() {
+                for (i, e) in entries.iter().enumerate() {
+                    let c = nlp_scaled[i] - dual[i];
+                    x[aux[i].0.index()] = (e.scale * x[e.mip.index()] - c).abs();
+                }
             }
-            let mut first = mip_backend.solve(&mip.model, None, &settings.first_mip);
-            first_seconds += first.seconds;
-            if first.values.is_none()
-                && !matches!(
-                    first.status,
-                    MipStatus::Infeasible | MipStatus::InfeasibleOrUnbounded
-                )
-            {
+            progress(Progress::Stage {
+                iteration: it,
+                stage: Stage::Mip,
+            });
+            // Without a start, first find any solution (long limit, stop at the
+            // first), then improve it like every later iteration.
+            // A stop before any MIP solution leaves nothing to return.
+            let stopped = || {
+                stop.load(std::sync::atomic::Ordering::SeqCst)
+                    .then(|| Error::Stopped {
+                        cause: EarlyStop::Interrupted,
+                        stage: "the search for a first MIP solution".into(),
+                    })
+            };
+            if start.is_none() {
                 if let Some(e) = stopped() {
+                    // After a lazy row, an earlier iterate is the best so far.
+                    if last_candidate.is_some() {
+                        break 'iterations;
+                    }
                     return Err(e);
                 }
-                first =
-                    mip_backend.solve(&mip.model, None, &until_first_solution(&settings.first_mip));
+                let mut first = mip_backend.solve(&mip.model, None, &settings.first_mip);
                 first_seconds += first.seconds;
-            }
-            if first.values.is_some() {
-                start = first.values;
-            } else {
-                return Err(stopped().unwrap_or_else(|| mip_error(mip, mip_backend, &first, it)));
-            }
-        }
-        let search =
-            settings
-                .mode_search
-                .solves_mip(it, last_two(&position_residuals), infeasible_knot);
-        let large = RelaxAndFix::for_model(settings.relax_and_fix, &mip.model);
-        let mut sol = if let (true, Some(rf), Some(x0)) = (search, large, start.as_deref()) {
-            // A large model: improve window by window, so that each solve
-            // ends on its work limit, not on the clock.
-            let out = fix_and_optimize(
-                &mip.model,
-                &mip.binaries_by_knot(),
-                rf.window,
-                mip_backend,
-                &settings.mip,
-                x0,
-                stop,
-            );
-            let values = out.values.expect("fix-and-optimize keeps its start");
-            MipSolution {
-                status: out.status,
-                objective: mip.model.objective_value(&values),
-                values: Some(values),
-                seconds: out.seconds,
-            }
-        } else if search {
-            mip_backend.solve(&mip.model, start.as_deref(), &settings.mip)
-        } else {
-            let held = start
-                .as_deref()
-                .expect("set by the first-solution search above");
-            mip_backend.solve(&fixed_modes(&mip.model, held), Some(held), &settings.mip)
-        };
-        sol.seconds += std::mem::take(&mut first_seconds);
-        // With the modes held the rest is an LP: solve it to optimality so the
-        // continuous copies are the best the MIP's modes allow, even when the
-        // MIP itself stopped at its time limit.
-        if let Some(x) = sol.values.as_ref().filter(|_| search) {
-            let lp = fixed_modes(&mip.model, x);
-            let lp_sol = mip_backend.solve(&lp, Some(x), &settings.mip);
-            sol.seconds += lp_sol.seconds;
-            if let Some(y) = lp_sol.values {
-                if lp_sol.objective <= sol.objective + 1e-9 {
-                    sol.objective = lp_sol.objective;
-                    sol.values = Some(y);
+                if first.values.is_none()
+                    && !matches!(
+                        first.status,
+                        MipStatus::Infeasible | MipStatus::InfeasibleOrUnbounded
+                    )
+                {
+                    if let Some(e) = stopped() {
+                        if last_candidate.is_some() {
+                            break 'iterations;
+                        }
+                        return Err(e);
+                    }
+                    first = mip_backend.solve(
+                        &mip.model,
+                        None,
+                        &until_first_solution(&settings.first_mip),
+                    );
+                    first_seconds += first.seconds;
+                }
+                if first.values.is_some() {
+                    start = first.values;
+                } else if stopped().is_some() && last_candidate.is_some() {
+                    break 'iterations;
+                } else {
+                    return Err(
+                        stopped().unwrap_or_else(|| mip_error(mip, mip_backend, &first, it))
+                    );
                 }
             }
-        }
-        mip_total += sol.seconds;
-        let Some(x) = sol.values.clone() else {
-            return Err(mip_error(mip, mip_backend, &sol, it));
+            let search = rows_added
+                || settings.mode_search.solves_mip(
+                    it,
+                    last_two(&position_residuals),
+                    infeasible_knot,
+                );
+            let large = RelaxAndFix::for_model(settings.relax_and_fix, &mip.model);
+            let mut sol = if let (true, Some(rf), Some(x0)) = (search, large, start.as_deref()) {
+                // A large model: improve window by window, so that each solve
+                // ends on its work limit, not on the clock.
+                let out = fix_and_optimize(
+                    &mip.model,
+                    &mip.binaries_by_knot(),
+                    rf.window,
+                    mip_backend,
+                    &settings.mip,
+                    x0,
+                    stop,
+                );
+                let values = out.values.expect("fix-and-optimize keeps its start");
+                MipSolution {
+                    status: out.status,
+                    objective: mip.model.objective_value(&values),
+                    values: Some(values),
+                    seconds: out.seconds,
+                }
+            } else if search {
+                mip_backend.solve(&mip.model, start.as_deref(), &settings.mip)
+            } else {
+                let held = start
+                    .as_deref()
+                    .expect("set by the first-solution search above");
+                mip_backend.solve(&fixed_modes(&mip.model, held), Some(held), &settings.mip)
+            };
+            sol.seconds += std::mem::take(&mut first_seconds);
+            // With the modes held the rest is an LP: solve it to optimality so the
+            // continuous copies are the best the MIP's modes allow, even when the
+            // MIP itself stopped at its time limit.
+            if let Some(x) = sol.values.as_ref().filter(|_| search) {
+                let lp = fixed_modes(&mip.model, x);
+                let lp_sol = mip_backend.solve(&lp, Some(x), &settings.mip);
+                sol.seconds += lp_sol.seconds;
+                if let Some(y) = lp_sol.values {
+                    if lp_sol.objective <= sol.objective + 1e-9 {
+                        sol.objective = lp_sol.objective;
+                        sol.values = Some(y);
+                    }
+                }
+            }
+            mip_total += sol.seconds;
+            let Some(x) = sol.values.clone() else {
+                return Err(mip_error(mip, mip_backend, &sol, it));
+            };
+            // Lazy rows: the planar-arm rows this solution breaks join the model
+            // and the MIP step runs again, from a new first solution (x breaks
+            // them, so it is no start). Each round adds at least one of finitely
+            // many (anchor, face) pairs, so the loop ends.
+            let added = mip.add_broken_planar_rows(s, world, &x);
+            if added == 0 {
+                break (x, sol, search);
+            }
+            if std::env::var_os("LIMMS_DEBUG").is_some() {
+                eprintln!("iteration {it}: {added} planar-arm row(s) added; MIP step again");
+            }
+            rows_added = true;
+            let (seed, seconds) = first_start(s, mip, mip_backend, settings, stop);
+            start = seed;
+            first_seconds += seconds;
         };
         let modes: Vec<StepModes> = (0..mip.horizon).map(|t| mip.step_modes(&x, t)).collect();
         // NLP step: per knot, in parallel.

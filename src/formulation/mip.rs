@@ -94,6 +94,9 @@ pub struct MipFormulation {
     pub horizon: usize,
     /// Whether the model carries mounted mode ([`offers_mounting`]).
     pub mounting: bool,
+    /// The (wall anchor, box, face) pairs whose planar-arm rows the model
+    /// carries ([`MipFormulation::add_broken_planar_rows`]).
+    planar_pairs: std::collections::BTreeSet<(usize, usize, usize)>,
 }
 
 impl MipVars {
@@ -225,7 +228,85 @@ impl MipFormulation {
             vars: b.v,
             horizon: s.horizon,
             mounting: b.mounting,
+            planar_pairs: Default::default(),
         }
+    }
+
+    /// The planar-arm rows of wall anchor `w` and face `face` of box `b`, as
+    /// (e, active) with e = 0 required when active = 1, for every knot, unit
+    /// and end; none when the pair's normals are parallel or the robot is not
+    /// planar.
+    ///
+    /// A unit whose interior joints (2–5) all bend is planar: its bends share
+    /// one axis and its end joints only turn the latches about the end links,
+    /// so its two end links lie in one plane. With one end on anchor w (end
+    /// link along n_w from a_w) and the other on face s (along n_s from the
+    /// face centre p_B + o_s), the two lines are coplanar:
+    /// (p_B + o_s − a_w)·(n_w × n_s) = 0, active when z_W + z_S − 1 = 1.
+    fn planar_arm_rows(&self, s: &Scenario, w: usize, b: usize, face: usize) -> Vec<(Expr, Expr)> {
+        let planar = (2..=5).all(|j| !crate::model::joint_is_twist(&s.robot, j));
+        let a = &s.anchors[w];
+        let n = crate::model::cross(a.normal, FACE_NORMALS[face]);
+        let len = crate::model::dot(n, n).sqrt();
+        if !planar || len < 1e-9 {
+            return Vec::new();
+        }
+        let n = n.map(|x| x / len);
+        let from_anchor = crate::model::sub(face_offset(s.boxes[b].size, face), a.position);
+        let v = &self.vars;
+        let mut rows = Vec::new();
+        for t in 0..self.horizon {
+            for &(l, e, anchor, zw) in v.wall[t].iter().filter(|c| c.2 == w) {
+                debug_assert_eq!(anchor, w);
+                let faces = v.box_anchor[t].iter().filter(|c| {
+                    c.unit == l && c.end == e.other() && c.box_index == b && c.face == face
+                });
+                for c in faces {
+                    let e = dot_var(n, v.box_position[b][t]) + crate::model::dot(n, from_anchor);
+                    rows.push((e, Expr::from(zw) + c.var - 1.0));
+                }
+            }
+        }
+        rows
+    }
+
+    /// Adds the planar-arm rows ([`Self::planar_arm_rows`]) of every (wall
+    /// anchor, box face) pair that solution `x` breaks by more than 1e-6 m,
+    /// at all knots, units and ends, and returns how many pairs were added.
+    ///
+    /// They are lazy rows: valid for every plan, but added only once an
+    /// iterate needs them, since carrying all of them from the start changes
+    /// the first solutions the MIP finds in scenarios they never constrain
+    /// (throwing then latched its box at a 0.1 s step it could not follow).
+    pub fn add_broken_planar_rows(&mut self, s: &Scenario, world: &World, x: &[f64]) -> usize {
+        let (lo, hi) = world.bounds;
+        let span = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
+        let mut added = 0;
+        for w in 0..s.anchors.len() {
+            for b in 0..s.boxes.len() {
+                for face in 0..BOX_FACES {
+                    if self.planar_pairs.contains(&(w, b, face)) {
+                        continue;
+                    }
+                    let rows = self.planar_arm_rows(s, w, b, face);
+                    let broken = rows
+                        .iter()
+                        .any(|(e, active)| active.eval(x) > 0.5 && e.eval(x).abs() > 1e-6);
+                    if !broken {
+                        continue;
+                    }
+                    let m = span
+                        + chain_length(&s.robot)
+                        + s.boxes[b].size.iter().cloned().fold(0.0, f64::max);
+                    for (e, active) in rows {
+                        implies_zero(&mut self.model, e, active, m);
+                    }
+                    self.planar_pairs.insert((w, b, face));
+                    added += 1;
+                }
+            }
+        }
+        added
     }
 
     /// Reads the discrete decisions of knot `t` from a solution vector.

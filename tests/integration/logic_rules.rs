@@ -223,7 +223,15 @@ fn solve(
     for c in &mut mip.model.columns {
         c.objective = 0.0;
     }
-    let sol = backend.solve(&mip.model, None, &settings());
+    // As in ADMM's MIP step: the lazy planar-arm rows a solution breaks join
+    // the model, which is solved again, until none is broken.
+    let mut sol = backend.solve(&mip.model, None, &settings());
+    while let Some(x) = sol.values.as_ref() {
+        if mip.add_broken_planar_rows(s, &world, x) == 0 {
+            break;
+        }
+        sol = backend.solve(&mip.model, None, &settings());
+    }
     eprintln!(
         "  [{}] {} in {:.2} s ({} units, T = {})",
         backend.name(),
@@ -974,6 +982,48 @@ fn latched_unit_keeps_its_other_end_on_the_outer_side_of_its_face() {
     );
 }
 
+/// A unit is planar, so an arm's two end links lie in one plane: u0's base
+/// on w1 (end link along +x from (0, 0, 0.3)) and its tip on the +y face
+/// (end link along +y from the face centre) are coplanar only with the face
+/// centre at w1's height, z = 0.3. The rows are lazy (added once a solution
+/// breaks them), which `solve` does as ADMM does. Tested at knot 2, since a
+/// box resting at knot 0 cannot move by knot 1: held at z = 0.15 it is
+/// excluded, lifted to z = 0.3 (at knot 1, by either unit) not; on the −x
+/// face (normals parallel) any height is, and so is the +y face for a robot
+/// with a twist among its interior joints (it is not planar).
+#[test]
+fn an_arm_holds_a_face_only_in_the_plane_of_its_anchor() {
+    const T2: usize = 2;
+    let s = base(2);
+    let held = |face: usize, z: f64| {
+        move |v: &MipVars| {
+            let mut f = arm_on_wall(v, T2, 0, Base, W1);
+            f.push(on(bm(v, T2, BoxMode::Manipulated)));
+            f.push(on(anchor(v, T2, 0, Tip, face, Arm)));
+            f.push((v.box_position[B][T2][2], z));
+            f
+        }
+    };
+    let (low, level, back) = (held(PY, 0.15), held(PY, 0.3), held(MX, 0.15));
+    check_pairs(
+        "planar arm",
+        &s,
+        &[("+y face below the anchor's height", &low)],
+        &[
+            ("+y face at the anchor's height", &level),
+            ("−x face, normals parallel", &back),
+        ],
+    );
+    let mut twisting = s.clone();
+    twisting.robot.joint_axes[2] = limms::scenario::JointAxis::Twist;
+    check_pairs(
+        "arm with a twist at joint 3",
+        &twisting,
+        &[],
+        &[("+y face below the anchor's height", &low)],
+    );
+}
+
 #[test]
 fn capacity_each_wall_anchor_holds_at_most_one_unit() {
     let s = base(2);
@@ -997,8 +1047,9 @@ fn capacity_each_wall_anchor_holds_at_most_one_unit() {
 
 #[test]
 fn capacity_each_box_face_holds_at_most_one_unit() {
-    // At knot 2, where the box may have been lifted at knot 1 (a planar
-    // unit on w2, normal +x, holds the +y face only at w2's height).
+    // At knot 2: an arm from w2 (normal +x) holds the +y face only at w2's
+    // height (an_arm_holds_a_face_only_in_the_plane_of_its_anchor), which the
+    // box reaches by knot 2, not by knot 1.
     const T2: usize = 2;
     let s = base(2);
     let arms = |v: &MipVars| {
