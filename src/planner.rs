@@ -141,7 +141,6 @@ fn plan_until(
     // `best` keeps whether its plan passed the checker.
     let mut best: Option<(AdmmOutcome, PolishOutcome, bool)> = None;
     let worst = |p: &PolishOutcome| p.violation_after.iter().cloned().fold(0.0, f64::max);
-    let reach = |p: &PolishOutcome| p.failed_knot.unwrap_or(usize::MAX);
     let mut polish_seconds = 0.0;
     let mut polish_time_limits = 0;
     let mut planned = false;
@@ -166,9 +165,9 @@ fn plan_until(
         // A plan that passes beats one that does not, whatever their
         // polish violations (a coupled tail can polish every knot and still
         // fail the checker).
-        let better = best.as_ref().is_none_or(|(_, b, b_feasible)| {
-            (feasible, reach(&pol), -worst(&pol)) >= (*b_feasible, reach(b), -worst(b))
-        });
+        let better = best
+            .as_ref()
+            .is_none_or(|(_, b, b_feasible)| rank(&pol, feasible) >= rank(b, *b_feasible));
         if better {
             best = Some((o.clone(), pol, feasible));
         }
@@ -494,5 +493,48 @@ pub fn assemble(
             families: Vec::new(),
             executability: None,
         },
+    }
+}
+/// How a polished iterate ranks, highest best: a plan that passes the
+/// checker (`feasible`) first, then the one whose knot-by-knot polish got
+/// furthest (its first failed knot, none above all), then the smaller
+/// largest violation.
+fn rank(pol: &PolishOutcome, feasible: bool) -> (bool, usize, f64) {
+    let worst = pol.violation_after.iter().cloned().fold(0.0, f64::max);
+    (feasible, pol.failed_knot.unwrap_or(usize::MAX), -worst)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn polished(failed_knot: Option<usize>, worst: f64) -> PolishOutcome {
+        PolishOutcome {
+            status: crate::solve::NlpStatus::Optimal,
+            failed_knot,
+            states: Vec::new(),
+            violation_before: vec![1.0],
+            violation_after: vec![worst, worst / 2.0],
+            iterations: 0,
+            coupled_from: None,
+            time_limits: 0,
+            seconds: 0.0,
+            size: (0, 0, 0),
+        }
+    }
+
+    /// A coupled tail can polish every knot and still fail the checker
+    /// (light-box once broke `box_speed` so): the passing plan must win.
+    #[test]
+    fn a_plan_that_passes_the_checker_outranks_one_that_polished_better() {
+        let passing = rank(&polished(None, 5e-8), true);
+        let failing = rank(&polished(None, 8e-9), false);
+        assert!(passing > failing);
+        // Among plans that fail: the furthest polish, then the smaller violation.
+        let to_knot_7 = rank(&polished(Some(7), 1e-2), false);
+        let to_knot_3 = rank(&polished(Some(3), 1e-9), false);
+        assert!(to_knot_7 > to_knot_3);
+        assert!(failing > to_knot_7);
+        assert!(rank(&polished(Some(7), 1e-3), false) > to_knot_7);
     }
 }
