@@ -1,6 +1,6 @@
 //! The paper's 4-unit scenarios end to end, from the plans `limms plan NAME`
 //! wrote (`tests/fixtures/NAME.plan.json`; how to regenerate them:
-//! tests/fixtures/README.md). Planning one takes 5–20 minutes on 2 cores,
+//! tests/fixtures/README.md). Planning one takes 1–9 minutes on 2 cores,
 //! too long for the suite, so the planner's part is tested on the first MIP
 //! solution (`paper_scenarios.rs`) and the end result here: each fixture is
 //! the built-in scenario as it is now (a changed TOML fails the test until
