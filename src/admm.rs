@@ -906,7 +906,9 @@ pub fn run(
                 break (x, sol, search);
             }
             if std::env::var_os("LIMMS_DEBUG").is_some() {
-                eprintln!("iteration {it}: {added} planar-arm row(s) added; MIP step again");
+                eprintln!(
+                    "iteration {it}: planar-arm rows of {added} (anchor, face) pair(s) added; MIP step again"
+                );
             }
             rows_added = true;
             let (seed, seconds) = first_start(s, mip, mip_backend, settings, stop);
