@@ -173,6 +173,7 @@ impl Default for AdmmSettings {
                 restoration: true,
                 warm_start: false,
                 log: false,
+                give_up: None,
             },
             nlp_split: NlpSplit::PerKnot,
         }

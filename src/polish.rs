@@ -21,7 +21,7 @@ use crate::formulation::nlp::{KnotState, NlpBuilder};
 use crate::formulation::{BoxMode, Family, UnitMode};
 use crate::model::World;
 use crate::scenario::Scenario;
-use crate::solve::{CompiledNlp, NlpBackend, NlpModel, NlpSettings, NlpStatus};
+use crate::solve::{CompiledNlp, GiveUp, NlpBackend, NlpModel, NlpSettings, NlpStatus};
 
 /// Result of the polish step.
 #[derive(Debug, Clone)]
@@ -84,6 +84,7 @@ pub fn default_settings() -> NlpSettings {
         restoration: false,
         warm_start: false,
         log: false,
+        give_up: None,
     }
 }
 
@@ -350,6 +351,17 @@ const TAIL_BACK: usize = 2;
 /// took 0.1–11 s.
 const MAX_TAIL_UNIT_KNOTS: usize = 24;
 
+/// When a coupled tail gives up: after 100 iterations whose primal
+/// infeasibility (ripopt's measure) never fell below 1e-2. wide-truck's tail
+/// on iterate 0 never got below 0.85 in its first 100 iterations (7 s); run
+/// to the 299-iteration limit it took 353 s, its multipliers grew to 1e15,
+/// and it still broke the constraints by 0.11. The tails that passed
+/// (wide-truck's iterate 1, truck-jump's, light-box's) are not cut.
+const TAIL_GIVE_UP: GiveUp = GiveUp {
+    after_iterations: 100,
+    above: 1e-2,
+};
+
 /// A coupled tail that reached tolerance.
 struct SolvedTail {
     /// Its first knot.
@@ -421,6 +433,7 @@ fn polish_tail(
         let run = NlpSettings {
             warm_start: warm,
             time_limit: settings.time_limit * (t_n - from) as f64,
+            give_up: Some(TAIL_GIVE_UP),
             ..settings.clone()
         };
         let sol = backend.solve(&compiled, &run);

@@ -11,7 +11,7 @@ pub mod ripopt;
 
 pub use expr::{Expr, Var};
 pub use mip::{MipBackend, MipModel, MipSettings, MipSolution, MipStatus};
-pub use nlp::{CompiledNlp, NlpBackend, NlpModel, NlpSettings, NlpSolution, NlpStatus};
+pub use nlp::{CompiledNlp, GiveUp, NlpBackend, NlpModel, NlpSettings, NlpSolution, NlpStatus};
 
 /// The MIP solvers limms can use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]

@@ -159,6 +159,22 @@ pub struct NlpSettings {
     pub warm_start: bool,
     /// Print the solver log.
     pub log: bool,
+    /// Stop a solve that is going nowhere (default none): see [`GiveUp`].
+    pub give_up: Option<GiveUp>,
+}
+
+/// A stall rule: once `after_iterations` iterations have passed, the solve
+/// stops (status `Failed("gave up …")`) if the smallest primal infeasibility
+/// it has reached is still above `above`. It ends long solves that cannot
+/// reach feasibility after as many iterations as it waits, the same on any
+/// machine (unlike a wall-clock limit).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GiveUp {
+    /// Iterations before the rule applies.
+    pub after_iterations: usize,
+    /// Primal infeasibility (the solver's measure) the solve must have got
+    /// below by then.
+    pub above: f64,
 }
 
 impl Default for NlpSettings {
@@ -171,6 +187,7 @@ impl Default for NlpSettings {
             restoration: true,
             warm_start: false,
             log: false,
+            give_up: None,
         }
     }
 }

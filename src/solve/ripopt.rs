@@ -63,6 +63,46 @@ impl ripopt::NlpProblem for Problem<'_> {
     }
 }
 
+/// The state of a [`GiveUp`] rule during one solve.
+struct Watch {
+    rule: super::nlp::GiveUp,
+    /// Smallest primal infeasibility of a regular iteration so far.
+    best: f64,
+    /// Iteration and best infeasibility when the rule stopped the solve.
+    gave_up_at: Option<(usize, f64)>,
+}
+
+/// ripopt's per-iteration callback: returns 0 (stop) once the [`Watch`] at
+/// `user_data` says so, else 1.
+unsafe extern "C" fn watch_iteration(
+    alg_mod: std::os::raw::c_int,
+    iteration: std::os::raw::c_int,
+    _objective: f64,
+    inf_pr: f64,
+    _inf_du: f64,
+    _mu: f64,
+    _d_norm: f64,
+    _regularization: f64,
+    _alpha_du: f64,
+    _alpha_pr: f64,
+    _ls_trials: std::os::raw::c_int,
+    user_data: *mut std::os::raw::c_void,
+) -> std::os::raw::c_int {
+    // SAFETY: set by `Ripopt::solve` to its live `Watch`, used by no one
+    // else while the solve runs.
+    let w = unsafe { &mut *(user_data as *mut Watch) };
+    // alg_mod 1 is the restoration phase, whose infeasibility is its own.
+    if alg_mod == 0 && inf_pr.is_finite() {
+        w.best = w.best.min(inf_pr);
+    }
+    let iteration = iteration.max(0) as usize;
+    if iteration >= w.rule.after_iterations && w.best > w.rule.above {
+        w.gave_up_at = Some((iteration, w.best));
+        return 0;
+    }
+    1
+}
+
 impl NlpBackend for Ripopt {
     fn name(&self) -> &'static str {
         "ripopt"
@@ -102,7 +142,22 @@ impl NlpBackend for Ripopt {
             options.slack_bound_frac = 1e-8;
         }
 
+        let mut watch = s.give_up.map(|g| Watch {
+            rule: g,
+            best: f64::INFINITY,
+            gave_up_at: None,
+        });
+        if let Some(w) = watch.as_mut() {
+            // SAFETY: `w` outlives the solve, and the callback is cleared
+            // below before `watch` is dropped; ripopt calls it only from this
+            // thread (the callback is thread-local) during `ripopt::solve`.
+            let data = w as *mut Watch as *mut std::os::raw::c_void;
+            ripopt::intermediate::set_intermediate_callback(Some((watch_iteration, data)));
+        }
         let r = ripopt::solve(&Problem(problem), &options);
+        if watch.is_some() {
+            ripopt::intermediate::set_intermediate_callback(None);
+        }
         use ripopt::SolveStatus as S;
         let status = match r.status {
             S::Optimal => NlpStatus::Optimal,
@@ -110,6 +165,12 @@ impl NlpBackend for Ripopt {
             S::Infeasible | S::LocalInfeasibility => NlpStatus::Infeasible,
             S::MaxIterations => NlpStatus::IterationLimit,
             S::MaxTimeExceeded => NlpStatus::TimeLimit,
+            S::UserRequestedStop => match watch.as_ref().and_then(|w| w.gave_up_at) {
+                Some((iteration, best)) => NlpStatus::Failed(format!(
+                    "gave up at iteration {iteration}: primal infeasibility never below {best:.2e}"
+                )),
+                None => NlpStatus::Failed("UserRequestedStop".into()),
+            },
             other => NlpStatus::Failed(format!("{other:?}")),
         };
         let x_free = if r.x.iter().all(|v| v.is_finite()) && r.x.len() == problem.num_variables() {
@@ -130,7 +191,7 @@ impl NlpBackend for Ripopt {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::solve::{Expr, NlpModel};
+    use crate::solve::{Expr, GiveUp, NlpModel};
 
     /// min (x − 2)² + (y + 1)² over x ∈ [0, 1], x·y ≥ −0.8: the bound x ≤ 1
     /// is active at the solution (1, −0.8), started from `start`.
@@ -165,6 +226,51 @@ mod tests {
             "warm {} vs cold {} iterations from the solution",
             again_warm.iterations,
             again_cold.iterations
+        );
+    }
+
+    /// x² + y² ≤ 1 and x + y ≥ 3 cannot both hold.
+    fn infeasible() -> CompiledNlp {
+        let mut m = NlpModel::default();
+        let x = m.var(-5.0, 5.0, 0.0);
+        let y = m.var(-5.0, 5.0, 0.0);
+        m.le(Expr::product(x, x, 1.0) + Expr::product(y, y, 1.0) - 1.0, 0);
+        m.ge(Expr::from(x) + y - 3.0, 0);
+        m.minimize(Expr::from(x));
+        CompiledNlp::new(&m)
+    }
+
+    #[test]
+    fn give_up_stops_a_solve_that_stays_infeasible_and_spares_one_that_converges() {
+        let rule = NlpSettings {
+            restoration: false,
+            give_up: Some(GiveUp {
+                after_iterations: 5,
+                above: 1e-3,
+            }),
+            ..NlpSettings::default()
+        };
+        let stopped = Ripopt.solve(&infeasible(), &rule);
+        match &stopped.status {
+            NlpStatus::Failed(why) => assert!(why.starts_with("gave up at iteration 5"), "{why}"),
+            other => panic!("expected the rule to stop the solve, got {other:?}"),
+        }
+        assert!(stopped.iterations <= 6, "{} iterations", stopped.iterations);
+        // A solve that gets feasible in time is not touched.
+        let converged = Ripopt.solve(&problem([0.5, 0.0]), &rule);
+        assert_eq!(converged.status, NlpStatus::Optimal);
+        // And the rule is cleared after each solve: the next one without it
+        // runs past iteration 5.
+        let free = NlpSettings {
+            restoration: false,
+            ..NlpSettings::default()
+        };
+        let unruled = Ripopt.solve(&infeasible(), &free);
+        assert!(
+            unruled.iterations > 6,
+            "{:?} after {} iterations",
+            unruled.status,
+            unruled.iterations
         );
     }
 }
