@@ -202,6 +202,13 @@ fn dot_var(d: [f64; 3], v: Var3) -> Expr {
     Expr::sum([(v[0], d[0]), (v[1], d[1]), (v[2], d[2])])
 }
 
+/// Big-M of point positions: the workspace's largest span plus a unit's
+/// length (an end point may lie that far outside the regions' box).
+fn big_m(world: &World, robot: &crate::scenario::Robot) -> f64 {
+    let (lo, hi) = world.bounds;
+    (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max) + chain_length(robot)
+}
+
 impl MipFormulation {
     /// Builds the MIP of a validated scenario.
     pub fn new(s: &Scenario, world: &World) -> MipFormulation {
@@ -256,14 +263,14 @@ impl MipFormulation {
         let v = &self.vars;
         let mut rows = Vec::new();
         for t in 0..self.horizon {
-            for &(l, e, anchor, zw) in v.wall[t].iter().filter(|c| c.2 == w) {
-                debug_assert_eq!(anchor, w);
+            for &(l, end, _, zw) in v.wall[t].iter().filter(|c| c.2 == w) {
                 let faces = v.box_anchor[t].iter().filter(|c| {
-                    c.unit == l && c.end == e.other() && c.box_index == b && c.face == face
+                    c.unit == l && c.end == end.other() && c.box_index == b && c.face == face
                 });
                 for c in faces {
-                    let e = dot_var(n, v.box_position[b][t]) + crate::model::dot(n, from_anchor);
-                    rows.push((e, Expr::from(zw) + c.var - 1.0));
+                    let off_plane =
+                        dot_var(n, v.box_position[b][t]) + crate::model::dot(n, from_anchor);
+                    rows.push((off_plane, Expr::from(zw) + c.var - 1.0));
                 }
             }
         }
@@ -279,8 +286,6 @@ impl MipFormulation {
     /// the first solutions the MIP finds in scenarios they never constrain
     /// (throwing then latched its box at a 0.1 s step it could not follow).
     pub fn add_broken_planar_rows(&mut self, s: &Scenario, world: &World, x: &[f64]) -> usize {
-        let (lo, hi) = world.bounds;
-        let span = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
         let mut added = 0;
         for w in 0..s.anchors.len() {
             for b in 0..s.boxes.len() {
@@ -295,8 +300,7 @@ impl MipFormulation {
                     if !broken {
                         continue;
                     }
-                    let m = span
-                        + chain_length(&s.robot)
+                    let m = big_m(world, &s.robot)
                         + s.boxes[b].size.iter().cloned().fold(0.0, f64::max);
                     for (e, active) in rows {
                         implies_zero(&mut self.model, e, active, m);
@@ -488,8 +492,7 @@ impl Builder<'_> {
     }
 
     fn big_m(&self) -> f64 {
-        let s = self.span();
-        s[0].max(s[1]).max(s[2]) + chain_length(&self.s.robot)
+        big_m(self.world, &self.s.robot)
     }
 
     fn point3(&mut self) -> Var3 {
