@@ -72,6 +72,15 @@ struct Watch {
     gave_up_at: Option<(usize, f64)>,
 }
 
+/// Removes this thread's ripopt callback when dropped.
+struct ClearCallback;
+
+impl Drop for ClearCallback {
+    fn drop(&mut self) {
+        ripopt::intermediate::set_intermediate_callback(None);
+    }
+}
+
 /// ripopt's per-iteration callback: returns 0 (stop) once the [`Watch`] at
 /// `user_data` says so, else 1.
 unsafe extern "C" fn watch_iteration(
@@ -147,17 +156,17 @@ impl NlpBackend for Ripopt {
             best: f64::INFINITY,
             gave_up_at: None,
         });
-        if let Some(w) = watch.as_mut() {
-            // SAFETY: `w` outlives the solve, and the callback is cleared
-            // below before `watch` is dropped; ripopt calls it only from this
-            // thread (the callback is thread-local) during `ripopt::solve`.
+        // SAFETY: the callback gets a pointer to `watch`, which outlives the
+        // solve: `_clear` (declared after it, so dropped first) removes the
+        // callback when this function returns or unwinds. ripopt calls it
+        // only from this thread (the callback is thread-local) during
+        // `ripopt::solve`.
+        let _clear = ClearCallback;
+        ripopt::intermediate::set_intermediate_callback(watch.as_mut().map(|w| {
             let data = w as *mut Watch as *mut std::os::raw::c_void;
-            ripopt::intermediate::set_intermediate_callback(Some((watch_iteration, data)));
-        }
+            (watch_iteration as ripopt::c_api::IntermediateCb, data)
+        }));
         let r = ripopt::solve(&Problem(problem), &options);
-        if watch.is_some() {
-            ripopt::intermediate::set_intermediate_callback(None);
-        }
         use ripopt::SolveStatus as S;
         let status = match r.status {
             S::Optimal => NlpStatus::Optimal,
