@@ -165,9 +165,9 @@ pub struct NlpSettings {
 
 /// A stall rule: once `after_iterations` iterations have passed, the solve
 /// stops (status `Failed("gave up …")`) if the smallest primal infeasibility
-/// it has reached is still above `above`. It ends long solves that cannot
-/// reach feasibility after as many iterations as it waits, the same on any
-/// machine (unlike a wall-clock limit).
+/// it has reached is still above `above`. It ends a solve that is not
+/// getting feasible after a fixed number of iterations, so it stops at the
+/// same point on any machine (a wall-clock limit does not).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GiveUp {
     /// Iterations before the rule applies.
