@@ -140,7 +140,6 @@ fn plan_until(
     // An iterate whose plan passes ranks above every one whose plan does not:
     // `best` keeps whether its plan passed the checker.
     let mut best: Option<(AdmmOutcome, PolishOutcome, bool)> = None;
-    let worst = |p: &PolishOutcome| p.violation_after.iter().cloned().fold(0.0, f64::max);
     let mut polish_seconds = 0.0;
     let mut polish_time_limits = 0;
     let mut planned = false;
@@ -159,7 +158,7 @@ fn plan_until(
         // independent checker (which measures some families otherwise than
         // the NLP's rows do).
         let feasible = pol.failed_knot.is_none()
-            && worst(&pol) <= settings.check_tolerance
+            && pol.max_violation_after() <= settings.check_tolerance
             && crate::check::check_plan(&assemble(s, o, &pol, None), settings.check_tolerance)
                 .passed;
         // A plan that passes beats one that does not, whatever their
@@ -450,7 +449,6 @@ pub fn assemble(
         });
         time += dt.get(t).copied().unwrap_or(0.0);
     }
-    let max = |v: &[f64]| v.iter().cloned().fold(0.0, f64::max);
     Plan {
         schema_version: SCHEMA_VERSION,
         limms_version: env!("CARGO_PKG_VERSION").into(),
@@ -464,8 +462,8 @@ pub fn assemble(
         },
         polish: PolishSection {
             status: format!("{:?}", pol.status).to_lowercase(),
-            max_violation_before: max(&pol.violation_before),
-            max_violation_after: max(&pol.violation_after),
+            max_violation_before: pol.max_violation_before(),
+            max_violation_after: pol.max_violation_after(),
             violation_before: family_map(&pol.violation_before),
             violation_after: family_map(&pol.violation_after),
             iterations: pol.iterations,
@@ -500,8 +498,11 @@ pub fn assemble(
 /// furthest (its first failed knot, none above all), then the smaller
 /// largest violation.
 fn rank(pol: &PolishOutcome, feasible: bool) -> (bool, usize, f64) {
-    let worst = pol.violation_after.iter().cloned().fold(0.0, f64::max);
-    (feasible, pol.failed_knot.unwrap_or(usize::MAX), -worst)
+    (
+        feasible,
+        pol.failed_knot.unwrap_or(usize::MAX),
+        -pol.max_violation_after(),
+    )
 }
 
 #[cfg(test)]

@@ -51,6 +51,18 @@ pub struct PolishOutcome {
     pub size: (usize, usize, usize),
 }
 
+impl PolishOutcome {
+    /// Largest violation over the families at the ADMM iterate.
+    pub fn max_violation_before(&self) -> f64 {
+        self.violation_before.iter().cloned().fold(0.0, f64::max)
+    }
+
+    /// Largest violation over the families after polish.
+    pub fn max_violation_after(&self) -> f64 {
+        self.violation_after.iter().cloned().fold(0.0, f64::max)
+    }
+}
+
 /// Largest violation a polished knot may keep: ten times inside the
 /// checker's 1e-6. (At 1e-8, wide-truck's knot 2 failed at 1.16e-8 after
 /// two restarts, ripopt stopping `Acceptable` each time.)
