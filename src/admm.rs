@@ -382,10 +382,8 @@ fn mip_state(mip: &MipFormulation, s: &Scenario, x: &[f64], t: usize) -> KnotSta
         ..KnotState::default()
     };
     // The MIP's face force belongs to the unit latched on that face.
-    for &(l, _, b, face, kind) in &mip.step_modes(x, t).box_anchor {
-        if kind.carries_force() {
-            st.forces.insert((b, face, l), v3(&v.force[b][face][t]));
-        }
+    for &(l, _, b, face, _) in mip.step_modes(x, t).loaded_latches() {
+        st.forces.insert((b, face, l), v3(&v.force[b][face][t]));
     }
     for b in 0..s.boxes.len() {
         for face in 0..BOX_FACES {

@@ -419,9 +419,7 @@ pub fn assemble(
             })
             .collect();
         let forces = modes
-            .box_anchor
-            .iter()
-            .filter(|c| c.4.carries_force())
+            .loaded_latches()
             .map(|&(l, _e, b, face, kind)| ContactForce {
                 box_index: b,
                 face,

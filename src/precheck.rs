@@ -197,6 +197,9 @@ struct Reach {
     held: f64,
     /// Sideways flight, m: launched at a speed ≤ a·t after t seconds of push
     /// at a horizontal acceleration ≤ a, it flies T − t more: ≤ a·T²/4.
+    /// And it must land in the friction cone: its sideways speed, constant
+    /// in flight, is ≤ μ·(down speed at landing) ≤ μ·(a + g)·T, so it flies
+    /// ≤ μ·(a + g)·T² sideways; the smaller bound holds.
     flight_horizontal: f64,
     /// Climb of a flight, m: v_z²/2g with v_z ≤ (net upward acceleration)·T.
     flight_up: f64,
@@ -254,9 +257,11 @@ pub fn goal_reach(s: &Scenario, world: &World) -> Result<()> {
         let goal = world.goals[i].bounds();
         let side = push / b.mass;
         let lift = (push / b.mass - g).max(0.0);
+        let pushed = side * total * total / 4.0;
+        let landed = s.limits.friction * (side + g) * total * total;
         let reach = Reach {
             held,
-            flight_horizontal: side * total * total / 4.0,
+            flight_horizontal: pushed.min(landed),
             flight_up: (lift * total).powi(2) / (2.0 * g),
         };
         let excess = |(h, up): (f64, f64)| {
@@ -271,11 +276,12 @@ pub fn goal_reach(s: &Scenario, world: &World) -> Result<()> {
                 return Err(Error::Infeasible(Infeasibility {
                     family: "goal reach".into(),
                     detail: format!(
-                        "the goal of box `{}` lies {h:.3} m sideways and {up:.3} m above the nearest support ({name}), but {units} unit(s) of {chain:.3} m plus {diagonals:.3} m of box diagonals reach {:.3} m, and a throw adds at most {:.3} m sideways (a·T²/4, a = {push} N / {} kg, T = {total:.3} s) and {:.3} m up (launch v_z ≤ {:.3} m/s after pushing against gravity, v_z²/2g)",
+                        "the goal of box `{}` lies {h:.3} m sideways and {up:.3} m above the nearest support ({name}), but {units} unit(s) of {chain:.3} m plus {diagonals:.3} m of box diagonals reach {:.3} m, and a throw adds at most {:.3} m sideways (the smaller of a·T²/4 = {pushed:.3} m, a = {push} N / {} kg, T = {total:.3} s, and, to land in the friction cone with sideways speed ≤ μ·(down speed), μ·(a + g)·T² = {landed:.3} m, μ = {}) and {:.3} m up (launch v_z ≤ {:.3} m/s after pushing against gravity, v_z²/2g)",
                         b.name,
                         reach.held,
                         reach.flight_horizontal,
                         b.mass,
+                        s.limits.friction,
                         reach.flight_up,
                         lift * total
                     ),

@@ -168,12 +168,14 @@ fn plan_positions(p: &Plan, k: usize, s: f64) -> Vec<Vec<[f64; 3]>> {
 #[test]
 fn viewer_holds_the_plan_and_the_slider_moves_the_units() {
     let (p, dir) = page("browser-dom");
-    // Knot 0, halfway through step 0 (dt = 1 s), knot 4, and the end.
-    let t4 = p.steps[4].time;
+    // Knot 0, halfway through step 0 (dt = 1 s), knot 3 (the arm pushes the
+    // box: one force), the end, and knot 4 (the box still held, no force:
+    // its latch opens before knot 5).
+    let (t3, t4) = (p.steps[3].time, p.steps[4].time);
     let end = p.steps.last().unwrap().time;
     let half = p.steps[0].dt.unwrap() / 2.0;
     let url = format!(
-        "file://{}#selftest=0,{half},{t4},{end}",
+        "file://{}#selftest=0,{half},{t3},{end},{t4}",
         dir.join("viewer.html").display()
     );
     let dom = run_chromium(&url, "--dump-dom", &dir.join("profile"));
@@ -191,24 +193,31 @@ fn viewer_holds_the_plan_and_the_slider_moves_the_units() {
     assert!((state["duration"].as_f64().unwrap() - end).abs() < 1e-9);
 
     let samples = state["samples"].as_array().expect("samples");
-    assert_eq!(samples.len(), 4);
+    assert_eq!(samples.len(), 5);
     let at = |i: usize| positions(&samples[i]["units"]);
     // The slider shows the plan's frames at the knots and blends between them.
     assert!(max_diff(&at(0), &plan_positions(&p, 0, 0.0)) < 1e-9);
     assert!(max_diff(&at(1), &plan_positions(&p, 0, 0.5)) < 1e-9);
-    assert!(max_diff(&at(2), &plan_positions(&p, 4, 0.0)) < 1e-9);
+    assert!(max_diff(&at(2), &plan_positions(&p, 3, 0.0)) < 1e-9);
+    assert!(max_diff(&at(4), &plan_positions(&p, 4, 0.0)) < 1e-9);
     let last = p.steps.len() - 1;
     assert!(max_diff(&at(3), &plan_positions(&p, last, 0.0)) < 1e-9);
     // Moving the slider changes the poses.
     assert!(max_diff(&at(0), &at(2)) > 0.1, "the unit did not move");
-    assert_eq!(samples[2]["step"], 4);
+    assert_eq!(samples[2]["step"], 3);
+    assert_eq!(samples[4]["step"], 4);
     assert_eq!(samples[0]["label"], "t=0: box stable, unit 0 free");
-    assert_eq!(samples[2]["label"], "t=4: box manipulated, unit 0 arm");
-    assert_eq!(samples[2]["forces"], 1, "one contact-force arrow at knot 4");
-    // The box follows the plan at the knots.
-    let box4: Vec<f64> = serde_json::from_value(samples[2]["boxes"][0].clone()).unwrap();
-    for k in 0..3 {
-        assert!((box4[k] - p.steps[4].boxes[0].position[k]).abs() < 1e-9);
+    assert_eq!(samples[2]["label"], "t=3: box manipulated, unit 0 arm");
+    assert_eq!(samples[4]["label"], "t=4: box manipulated, unit 0 arm");
+    assert_eq!(samples[2]["forces"], 1, "one contact-force arrow at knot 3");
+    assert_eq!(samples[4]["forces"], 0, "no contact force at knot 4");
+    assert_eq!(samples[0]["forces"], 0, "no contact force at knot 0");
+    // The box follows the plan at the knots (it rises while pushed).
+    for (i, knot) in [(2, 3), (4, 4)] {
+        let b: Vec<f64> = serde_json::from_value(samples[i]["boxes"][0].clone()).unwrap();
+        for k in 0..3 {
+            assert!((b[k] - p.steps[knot].boxes[0].position[k]).abs() < 1e-9);
+        }
     }
     // WebGL drew a scene, not a blank canvas.
     let canvas = &state["canvas"];

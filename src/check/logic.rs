@@ -52,6 +52,19 @@ fn unit_links(u: &UnitState) -> impl Iterator<Item = (EndName, usize, EndName)> 
     })
 }
 
+/// Whether box `b` is released at knot `t`: stable or free there after
+/// `carried` (manipulated or quadruped_body) at t − 1. Its latches of that
+/// carrying kind may stay closed at t, carrying no force, since the force of
+/// knot t − 1 acts until t.
+fn released_from(ctx: &Ctx, t: usize, b: usize, carried: BoxMode) -> bool {
+    let now = ctx.box_state(t, b).map(|s| s.mode);
+    let before = t
+        .checked_sub(1)
+        .and_then(|p| ctx.box_state(p, b))
+        .map(|s| s.mode);
+    matches!(now, Some(BoxMode::Stable | BoxMode::Free)) && before == Some(carried)
+}
+
 pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
     let s = ctx.s;
     for (t, step) in ctx.steps().iter().enumerate() {
@@ -157,9 +170,11 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                                 "a mount needs a unit in mounted mode",
                             ),
                         };
-                        acc.rule(bm.is_some() && bm != Some(needs_box), || {
+                        let released =
+                            contact.carries_force() && released_from(ctx, t, box_index, needs_box);
+                        acc.rule(bm.is_some() && bm != Some(needs_box) && !released, || {
                             at(format!(
-                                "{}: {box_rule} (box is {})",
+                                "{}: {box_rule}, or one it has just released (box is {})",
                                 conn(),
                                 bm.map(box_mode_name).unwrap_or("?")
                             ))
@@ -231,6 +246,9 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                 .collect();
             let at =
                 |what: String| format!("knot {t}, box {b} ({}): {what}", box_mode_name(bs.mode));
+            // At the knot of a release the releasing latches may stay closed.
+            let released = released_from(ctx, t, b, BoxMode::Manipulated)
+                || released_from(ctx, t, b, BoxMode::QuadrupedBody);
             match bs.mode {
                 // Rule 12 with mounted mode: only mounts on a stable box.
                 BoxMode::Stable => {
@@ -238,15 +256,24 @@ pub(crate) fn logic(ctx: &Ctx, acc: &mut Acc) {
                         .iter()
                         .filter(|&&(_, k)| k != ContactKind::Mount)
                         .count();
-                    acc.rule(held > 0, || {
+                    acc.rule(held > 0 && !released, || {
                         at(format!(
-                            "{held} arm/leg unit ends latched (only mounts allowed)"
+                            "{held} arm/leg unit ends latched (only mounts allowed, but at the knot it is released)"
                         ))
                     })
                 }
-                BoxMode::Free => acc.rule(!on_box.is_empty(), || {
-                    at(format!("{} unit ends latched (none allowed)", on_box.len()))
-                }),
+                BoxMode::Free => {
+                    let held = on_box
+                        .iter()
+                        .filter(|&&(_, k)| k != ContactKind::Mount && released)
+                        .count();
+                    acc.rule(on_box.len() > held, || {
+                        at(format!(
+                            "{} unit ends latched (none allowed, but the releasing ones at the knot it is released)",
+                            on_box.len()
+                        ))
+                    })
+                }
                 BoxMode::Manipulated => acc
                     .rule(!on_box.iter().any(|&(_, k)| k == ContactKind::Arm), || {
                         at("no arm holds it".into())

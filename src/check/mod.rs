@@ -5,7 +5,8 @@
 //! code), so a formulation bug cannot hide behind its own check. Families, in
 //! report order (see docs/plan-format.md for the exact equations):
 //! `structure`, `logic`, `initial`, `kinematics`, `latching`, `regions`,
-//! `collision`, `forces`, `moments`, `dynamics`, `speed`, `goal`.
+//! `collision`, `forces`, `moments`, `dynamics`, `landing`, `path`,
+//! `speed`, `goal`, `rest`.
 //!
 //! A separate `executability` section (`joint_speed`, `joint_torque`)
 //! reports the joint-level limits per unit and joint; it does not count
@@ -35,7 +36,7 @@ use crate::output::plan::{BoxState, CheckReport, FamilyCheck, Frame, Plan, Step,
 use crate::scenario::{RegionKind, Scenario};
 
 /// Names of the families, in report order.
-pub const FAMILIES: [&str; 12] = [
+pub const FAMILIES: [&str; 15] = [
     "structure",
     "logic",
     "initial",
@@ -46,8 +47,11 @@ pub const FAMILIES: [&str; 12] = [
     "forces",
     "moments",
     "dynamics",
+    "landing",
+    "path",
     "speed",
     "goal",
+    "rest",
 ];
 
 /// Verifies a plan from its own data against its embedded scenario.
@@ -79,11 +83,14 @@ pub fn check_plan(plan: &Plan, tolerance: f64) -> CheckReport {
     families.push(run("forces", false, &physics::forces));
     families.push(run("moments", false, &physics::moments));
     families.push(run("dynamics", false, &physics::dynamics));
+    families.push(run("landing", false, &physics::landing));
+    families.push(run("path", false, &physics::path));
     families.push(run("speed", false, &|c: &Ctx, a: &mut Acc| {
         geometry::speed(c, a);
         physics::box_speed(c, a);
     }));
     families.push(run("goal", false, &geometry::goal));
+    families.push(run("rest", false, &physics::rest));
     let max_violation = families.iter().map(|f| f.max_violation).fold(0.0, f64::max);
     // A bug in the executability report must not take the caller down either.
     let executability = std::panic::catch_unwind(|| executability(plan, tolerance))

@@ -1,11 +1,13 @@
 //! Physical families: `forces` (bounds, latch moments, friction cones),
-//! `moments` (rotational balance of every loaded box) and `dynamics` (the
-//! trapezoidal integration of every box).
+//! `moments` (rotational balance of every loaded box), `dynamics` (the
+//! trapezoidal integration of every box), `landing` (every landing stopped
+//! inside the friction cone), `path` (box paths between knots in free space
+//! and apart) and `rest` (every box at rest at the last knot).
 
 use std::collections::BTreeSet;
 
 use super::v3::{add, cross, dist, g, gv, norm, scale, sub, V3};
-use super::{Acc, Ctx};
+use super::{box_mode_name, Acc, Ctx};
 use crate::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
 use crate::model::{face_offset, End, FACE_NAMES};
 use crate::output::plan::{BoxState, ContactForce, UnitState};
@@ -76,6 +78,34 @@ pub(crate) fn forces(ctx: &Ctx, acc: &mut Acc) {
             acc.rule_inf(end.is_none(), || {
                 at("no matching box_anchor connection of that unit".into())
             });
+            let carried = ctx
+                .box_state(t, f.box_index)
+                .is_some_and(|b| matches!(b.mode, BoxMode::Manipulated | BoxMode::QuadrupedBody));
+            acc.add(if carried { 0.0 } else { norm(f.force) }, || {
+                at(format!(
+                    "f = {} N on a box that is not carried (stable or free boxes take no contact force)",
+                    gv(f.force)
+                ))
+            });
+            // The force acts over the step [t, t+1], so its latch is still
+            // closed at t+1.
+            if let (Some(e), Some(next)) = (end, ctx.steps().get(t + 1)) {
+                let kept = next.units.get(f.unit).is_some_and(|u| {
+                    u.connections.iter().any(|c| {
+                        End::from(c.end) == e
+                            && matches!(c.to, Target::BoxAnchor { box_index, face, contact }
+                                if box_index == f.box_index && face == f.face && contact.carries_force())
+                    })
+                });
+                acc.add(if kept { 0.0 } else { norm(f.force) }, || {
+                    at(format!(
+                        "f = {} N acts over step {t}→{} but the latch is open at knot {}",
+                        gv(f.force),
+                        t + 1,
+                        t + 1
+                    ))
+                });
+            }
             let n = norm(f.force);
             acc.add(n - lim.force_max, || {
                 at(format!("‖f‖ = {} N > f_max {} N", g(n), g(lim.force_max)))
@@ -238,7 +268,7 @@ pub(crate) fn box_speed(ctx: &Ctx, acc: &mut Acc) {
 pub(crate) fn dynamics(ctx: &Ctx, acc: &mut Acc) {
     let s = ctx.s;
     let steps = ctx.steps();
-    for (b, spec) in s.boxes.iter().enumerate() {
+    for b in 0..s.boxes.len() {
         for t in 0..steps.len() {
             let Some(now) = ctx.box_state(t, b) else {
                 continue;
@@ -258,21 +288,6 @@ pub(crate) fn dynamics(ctx: &Ctx, acc: &mut Acc) {
             let dt = ctx.dt(t);
             let v_minus = arrival_velocity(ctx, t, b, now);
             let p_expect = add(now.position, scale(add(now.velocity, v_minus), 0.5 * dt));
-            // The path between the knots (constant acceleration) stays in free
-            // space at mid-step: p + (3v + v⁻)Δt/8.
-            let p_mid = add(
-                now.position,
-                scale(add(scale(now.velocity, 3.0), v_minus), dt / 8.0),
-            );
-            let e = super::geometry::box_outside_every_region(ctx, spec.size, p_mid);
-            acc.add(e, || {
-                format!(
-                    "knots {t}→{}, box {b}: at mid-step it is at {}, {} m outside every region",
-                    t + 1,
-                    gv(p_mid),
-                    g(e)
-                )
-            });
             let e = dist(next.position, p_expect);
             acc.add(e, || {
                 format!(
@@ -303,5 +318,151 @@ pub(crate) fn dynamics(ctx: &Ctx, acc: &mut Acc) {
                 )
             });
         }
+    }
+}
+
+/// Samples per step at which `path` tests a box's path between knots.
+pub(crate) const PATH_SAMPLES: usize = 32;
+
+/// The centre of box `b` at fraction `u` ∈ [0, 1] of step t → t+1: under the
+/// step's constant acceleration a = (v⁻ − v)/Δt, p + v·τ + ½·a·τ² at τ = u·Δt.
+fn path_point(ctx: &Ctx, t: usize, b: usize, now: &BoxState, u: f64) -> V3 {
+    let dt = ctx.dt(t);
+    let v_minus = arrival_velocity(ctx, t, b, now);
+    let tau = u * dt;
+    let a = scale(sub(v_minus, now.velocity), 1.0 / dt);
+    add(
+        now.position,
+        add(scale(now.velocity, tau), scale(a, 0.5 * tau * tau)),
+    )
+}
+
+/// How deep two axis-aligned boxes overlap (m; 0 when apart or touching):
+/// the smallest overlap over the three axes.
+fn box_overlap(c1: V3, size1: [f64; 3], c2: V3, size2: [f64; 3]) -> f64 {
+    (0..3)
+        .map(|k| (size1[k] + size2[k]) / 2.0 - (c1[k] - c2[k]).abs())
+        .fold(f64::INFINITY, f64::min)
+        .max(0.0)
+}
+
+/// `path`: between knots every box follows its constant-acceleration path
+/// (the knots' velocities and forces give it), which must keep the whole box
+/// in some region and clear of every other box, tested at
+/// [`PATH_SAMPLES`] points per step (both knots included).
+pub(crate) fn path(ctx: &Ctx, acc: &mut Acc) {
+    let s = ctx.s;
+    let steps = ctx.steps();
+    for t in 0..steps.len().saturating_sub(1) {
+        let states: Vec<Option<&BoxState>> =
+            (0..s.boxes.len()).map(|b| ctx.box_state(t, b)).collect();
+        for k in 0..=PATH_SAMPLES {
+            let u = k as f64 / PATH_SAMPLES as f64;
+            let centres: Vec<Option<V3>> = states
+                .iter()
+                .enumerate()
+                .map(|(b, st)| st.map(|st| path_point(ctx, t, b, st, u)))
+                .collect();
+            for (b, c) in centres.iter().enumerate() {
+                let Some(c) = *c else { continue };
+                let e = super::geometry::box_outside_every_region(ctx, s.boxes[b].size, c);
+                acc.add(e, || {
+                    format!(
+                        "knots {t}→{}, box {b}: at {:.0} % of the step its path is at {}, {} m outside every region",
+                        t + 1,
+                        100.0 * u,
+                        gv(c),
+                        g(e)
+                    )
+                });
+                for (b2, c2) in centres.iter().enumerate().skip(b + 1) {
+                    let Some(c2) = *c2 else { continue };
+                    let e = box_overlap(c, s.boxes[b].size, c2, s.boxes[b2].size);
+                    acc.add(e, || {
+                        format!(
+                            "knots {t}→{}, boxes {b} and {b2}: at {:.0} % of the step they overlap by {} m ({} and {})",
+                            t + 1,
+                            100.0 * u,
+                            g(e),
+                            gv(c),
+                            gv(c2)
+                        )
+                    });
+                }
+            }
+        }
+    }
+}
+
+/// `landing`: a box that becomes stable at knot t+1 arrives with v⁻ that
+/// the floor stops by an impulse in its Coulomb cone, with no restitution:
+/// v⁻_z ≤ 0 and ‖v⁻_xy‖ ≤ μ·(−v⁻_z) (m/s). A faster sideways arrival slides.
+pub(crate) fn landing(ctx: &Ctx, acc: &mut Acc) {
+    let mu = ctx.s.limits.friction;
+    for b in 0..ctx.s.boxes.len() {
+        for t in 0..ctx.steps().len().saturating_sub(1) {
+            let (Some(now), Some(next)) = (ctx.box_state(t, b), ctx.box_state(t + 1, b)) else {
+                continue;
+            };
+            if next.mode != BoxMode::Stable {
+                continue;
+            }
+            let v = arrival_velocity(ctx, t, b, now);
+            let tangential = (v[0] * v[0] + v[1] * v[1]).sqrt();
+            let down = -v[2];
+            let e = v[2].max(tangential - mu * down);
+            acc.add(e, || {
+                format!(
+                    "knot {}, box {b}: lands with v⁻ = {} m/s, {} m/s sideways and {} m/s down, but the floor stops at most μ·(down speed) = {} × {} = {} m/s sideways",
+                    t + 1,
+                    gv(v),
+                    g(tangential),
+                    g(down),
+                    g(mu),
+                    g(down.max(0.0)),
+                    g(mu * down.max(0.0))
+                )
+            });
+        }
+    }
+}
+
+/// `rest`: at the last knot every box is still (‖v‖, m/s) and one that is
+/// not stable on a floor is held in static equilibrium by that knot's
+/// forces, ‖Σ f − m g ẑ‖ = 0 (N; its moment balance is `moments`).
+pub(crate) fn rest(ctx: &Ctx, acc: &mut Acc) {
+    let Some(t) = ctx.steps().len().checked_sub(1) else {
+        return;
+    };
+    for (b, spec) in ctx.s.boxes.iter().enumerate() {
+        let Some(st) = ctx.box_state(t, b) else {
+            continue;
+        };
+        let n = norm(st.velocity);
+        acc.add(n, || {
+            format!(
+                "last knot {t}, box {b}: moving at {} m/s ({} m/s); a plan ends at rest",
+                g(n),
+                gv(st.velocity)
+            )
+        });
+        if st.mode == BoxMode::Stable {
+            continue;
+        }
+        let total = ctx.steps()[t]
+            .forces
+            .iter()
+            .filter(|f| f.box_index == b)
+            .fold([0.0; 3], |acc, f| add(acc, f.force));
+        let weight = [0.0, 0.0, spec.mass * ctx.s.limits.gravity];
+        let e = dist(total, weight);
+        acc.add(e, || {
+            format!(
+                "last knot {t}, box {b} ({}): contact forces sum to {} N but its weight needs {} N to hold it",
+                box_mode_name(st.mode),
+                gv(total),
+                gv(weight)
+            )
+        });
     }
 }

@@ -19,7 +19,8 @@
 use super::directions::{directions, inner_scale};
 use super::{BoxMode, Chain, ContactKind, StepModes, UnitMode};
 use crate::model::{
-    box_gap, chain_length, face_offset, End, World, BOX_FACES, FACE_NORMALS, FRAMES, LINKS,
+    box_gap, chain_length, face_offset, End, World, BOX_FACES, FACE_NORMALS, FRAMES,
+    LANDING_MARGIN, LINKS,
 };
 use crate::scenario::{Counted, GoalMode, LatchTo, RuleSubject, RuleTarget, Scenario};
 use crate::solve::{Expr, MipModel, Var};
@@ -46,6 +47,10 @@ pub struct BoxAnchorVar {
     pub var: Var,
 }
 
+/// The separating-plane sides of one pair of boxes (b1, b2), per step:
+/// `[t][2k + s]` (see [`MipVars::box_pair_side`]).
+pub type BoxPairSides = ((usize, usize), Vec<[Var; 6]>);
+
 /// Handles of every MIP variable, indexed `[entity][t]…`.
 #[derive(Debug, Clone, Default)]
 pub struct MipVars {
@@ -59,8 +64,13 @@ pub struct MipVars {
     pub box_arrival: Vec<Vec<Var3>>,
     /// δ_B: region of the whole box `[b][t][r]`.
     pub box_region: Vec<Vec<Vec<Var>>>,
-    /// Region of the whole box at the middle of step t → t+1 `[b][t][r]`.
-    pub box_mid_region: Vec<Vec<Vec<Var>>>,
+    /// Region holding the whole box along its path of step t → t+1 (the
+    /// hull of the path's Bézier control points) `[b][t][r]`.
+    pub box_path_region: Vec<Vec<Vec<Var>>>,
+    /// The side of an axis-aligned plane that separates two boxes' paths
+    /// over step t → t+1, per pair (b1 < b2): `[(b1, b2)][t][2k + s]` is 1
+    /// when box b1 lies on the + (s = 0) or − (s = 1) side of b2 along axis k.
+    pub box_pair_side: Vec<BoxPairSides>,
     /// z_L: one-hot unit mode `[l][t][UnitMode index]`; without
     /// [`MipFormulation::mounting`] the [`UnitMode::Mounted`] entry is absent.
     pub unit_mode: Vec<Vec<Vec<Var>>>,
@@ -224,6 +234,7 @@ impl MipFormulation {
         b.stage("variables", Builder::variables);
         b.stage("logic", Builder::logic);
         b.stage("regions", Builder::regions);
+        b.stage("box separation", Builder::box_separation);
         b.stage("kinematics", Builder::kinematic_relaxations);
         b.stage("latching", Builder::latching);
         b.stage("forces", Builder::forces_and_dynamics);
@@ -333,6 +344,19 @@ impl MipFormulation {
                 .map(|m| BoxMode::ALL[argmax(&m[t])])
                 .collect(),
             box_regions: v.box_region.iter().map(|r| argmax(&r[t])).collect(),
+            box_path_regions: v
+                .box_path_region
+                .iter()
+                .map(|r| r.get(t).map(|regs| argmax(regs)))
+                .collect(),
+            box_pair_sides: v
+                .box_pair_side
+                .iter()
+                .filter_map(|&((b1, b2), ref sides)| {
+                    let side = argmax(sides.get(t)?);
+                    Some((b1, b2, side / 2, if side % 2 == 0 { 1.0 } else { -1.0 }))
+                })
+                .collect(),
             unit_modes: v
                 .unit_mode
                 .iter()
@@ -358,6 +382,22 @@ impl MipFormulation {
                 .filter(|c| on(c.var))
                 .map(|c| (c.unit, c.end, c.box_index, c.face, c.kind))
                 .collect(),
+            opening: match v.box_anchor.get(t + 1) {
+                Some(next) => v.box_anchor[t]
+                    .iter()
+                    .filter(|c| on(c.var) && c.kind.carries_force())
+                    .filter(|c| {
+                        !next.iter().any(|n| {
+                            on(n.var)
+                                && n.kind.carries_force()
+                                && (n.unit, n.end, n.box_index, n.face)
+                                    == (c.unit, c.end, c.box_index, c.face)
+                        })
+                    })
+                    .map(|c| (c.unit, c.end, c.box_index, c.face))
+                    .collect(),
+                None => Vec::new(),
+            },
             chains: v.chains[t]
                 .iter()
                 .filter(|c| on(c.1))
@@ -367,7 +407,7 @@ impl MipFormulation {
     }
 
     /// The binaries of each knot `[t]`: box and unit modes and regions, the
-    /// mid-step regions of step t → t+1, ground contacts and connections.
+    /// path regions of step t → t+1, ground contacts and connections.
     /// (User-rule auxiliaries belong to no knot.) The stages of
     /// [`crate::solve::relax_fix`].
     pub fn binaries_by_knot(&self) -> Vec<Vec<Var>> {
@@ -378,7 +418,7 @@ impl MipFormulation {
                 for b in 0..v.box_mode.len() {
                     out.extend(v.box_mode[b][t]);
                     out.extend(&v.box_region[b][t]);
-                    if let Some(mid) = v.box_mid_region[b].get(t) {
+                    if let Some(mid) = v.box_path_region[b].get(t) {
                         out.extend(mid);
                     }
                 }
@@ -386,6 +426,11 @@ impl MipFormulation {
                     out.extend(&v.unit_mode[l][t]);
                     out.extend(v.point_region[l][t].iter().flatten());
                     out.extend(v.ground_contact[l][t]);
+                }
+                for (_, sides) in &v.box_pair_side {
+                    if let Some(side) = sides.get(t) {
+                        out.extend(side);
+                    }
                 }
                 out.extend(v.wall[t].iter().map(|c| c.3));
                 out.extend(v.box_anchor[t].iter().map(|c| c.var));
@@ -545,7 +590,7 @@ impl Builder<'_> {
             self.v.box_velocity.push(vel);
             self.v.box_arrival.push(arr);
             self.v.box_region.push(reg);
-            self.v.box_mid_region.push(Vec::new());
+            self.v.box_path_region.push(Vec::new());
         }
         let unit_modes = if self.mounting {
             UnitMode::ALL.len()
@@ -827,15 +872,33 @@ impl Builder<'_> {
                     let legs =
                         self.box_conns(t, |c| c.box_index == b && c.face == face && c.kind == Leg);
                     self.m.ge(sum_vars(&legs) - mode[QUAD]);
-                    // Rule 2: a leg on the box ⇒ quadruped.
+                    // The knot where a carried box becomes stable or free
+                    // may keep its latches closed (they carry no force):
+                    // the force of the knot before acts over its whole
+                    // step, so its contact lasts until this knot.
+                    let released = Expr::from(mode[STABLE]) + mode[FREE];
+                    let before = (t > 0).then(|| self.v.box_mode[b][t - 1]);
+                    // Rule 2: a leg on the box ⇒ quadruped (or just released
+                    // by one).
                     for &lg in &legs {
-                        self.m.le(lg - mode[QUAD]);
+                        match before {
+                            Some(prev) => {
+                                self.m.le(lg - mode[QUAD] - released.clone());
+                                self.m.le(lg - mode[QUAD] - prev[QUAD]);
+                            }
+                            None => self.m.le(lg - mode[QUAD]),
+                        }
                     }
-                    // Rule 12: stable or free ⇒ no arm or leg on the anchor.
+                    // Rule 12: stable or free ⇒ no arm or leg on the anchor,
+                    // but at the knot of a release.
                     let held = self.box_conns(t, |c| {
                         c.box_index == b && c.face == face && c.kind.carries_force()
                     });
-                    self.m.le(sum_vars(&held) + mode[STABLE] + mode[FREE] - 1.0);
+                    let mut rule12 = sum_vars(&held) + released.clone() - 1.0;
+                    if let Some(prev) = before {
+                        rule12 -= Expr::from(prev[MANIP]) + prev[QUAD];
+                    }
+                    self.m.le(rule12);
                     // … and a mount only while the box is stable.
                     let mounts = self
                         .box_conns(t, |c| c.box_index == b && c.face == face && c.kind == Mount);
@@ -846,9 +909,17 @@ impl Builder<'_> {
                 // Rule 5: manipulated ⇒ at least one arm connection.
                 let arms = self.box_conns(t, |c| c.box_index == b && c.kind == Arm);
                 self.m.ge(sum_vars(&arms) - mode[MANIP]);
-                // Arms hold a box only while it is manipulated (quadruped anchors are full of legs).
+                // Arms hold a box only while it is manipulated (quadruped
+                // anchors are full of legs), or at the knot it is released.
+                let released = Expr::from(mode[STABLE]) + mode[FREE];
                 for &a in &arms {
-                    self.m.le(a - mode[MANIP]);
+                    if t > 0 {
+                        self.m.le(a - mode[MANIP] - released.clone());
+                        self.m
+                            .le(a - mode[MANIP] - self.v.box_mode[b][t - 1][MANIP]);
+                    } else {
+                        self.m.le(a - mode[MANIP]);
+                    }
                 }
             }
         }
@@ -884,10 +955,13 @@ impl Builder<'_> {
                 }
             }
         }
-        // The path between knots (constant acceleration) stays in free space
-        // at mid-step: p + (3v + v⁻)Δt/8 = ½(p[t] + p[t+1]) + (v − v⁻)Δt/8
-        // in one region (all corners). The second form bounds the big-M: the
-        // chord midpoint is in the workspace and |v⁻ − v| ≤ a_max·Δt.
+        // The path between knots stays in free space. Under constant
+        // acceleration the centre follows the quadratic Bézier curve with
+        // control points p[t], p[t] + v[t]·Δt/2 and p[t+1], which lies in
+        // their convex hull: all three, with the box's extent, in one region
+        // per step. The middle point leaves the workspace by at most
+        // v_max·Δt/2 per axis (its big-M).
+        let vmax = self.speed_bound();
         for b in 0..b_n {
             let half = [
                 self.s.boxes[b].size[0] / 2.0,
@@ -896,28 +970,24 @@ impl Builder<'_> {
             ];
             for t in 0..t_n.saturating_sub(1) {
                 let dt = self.dt[t];
-                let (p, q, v, arr) = (
+                let (p, q, v) = (
                     self.v.box_position[b][t],
                     self.v.box_position[b][t + 1],
                     self.v.box_velocity[b][t],
-                    self.v.box_arrival[b][t + 1],
                 );
-                let mid: [Expr; 3] = std::array::from_fn(|k| {
-                    0.5 * (Expr::from(p[k]) + q[k]) + (dt / 8.0) * (Expr::from(v[k]) - arr[k])
-                });
-                let a_max = BOX_FACES as f64 * self.s.limits.force_max / self.s.boxes[b].mass
-                    + self.s.limits.gravity;
                 let regs: Vec<Var> = (0..self.world.regions.len())
                     .map(|_| self.m.binary())
                     .collect();
                 self.m.eq(sum_vars(&regs) - 1.0);
-                let sag = a_max * dt * dt / 8.0;
                 for (r, &delta) in regs.iter().enumerate() {
-                    self.inside_region(delta, r, half, sag, |n| {
-                        n[0] * mid[0].clone() + n[1] * mid[1].clone() + n[2] * mid[2].clone()
+                    for point in [p, q] {
+                        self.inside_region(delta, r, half, 0.0, |n| dot_var(n, point));
+                    }
+                    self.inside_region(delta, r, half, vmax * dt / 2.0, |n| {
+                        dot_var(n, p) + (dt / 2.0) * dot_var(n, v)
                     });
                 }
-                self.v.box_mid_region[b].push(regs);
+                self.v.box_path_region[b].push(regs);
             }
         }
         for l in 0..l_n {
@@ -945,6 +1015,71 @@ impl Builder<'_> {
                         }
                     }
                 }
+            }
+        }
+    }
+
+    /// Boxes never overlap, at the knots or along their paths: for each pair
+    /// and step one axis-aligned plane x_k = c (a continuous c) with every
+    /// Bézier control point of one box's path (p[t], p[t] + v[t]·Δt/2,
+    /// p[t+1]) on one side, the other's on the other, each by its half-size:
+    /// σ·(P_k − c) ≥ h1_k and σ·(c − Q_k) ≥ h2_k for the chosen side
+    /// (σ = ±1, six one-hot binaries per pair and step).
+    fn box_separation(&mut self) {
+        let (t_n, b_n) = (self.horizon, self.boxes());
+        let span = self.span();
+        let vmax = self.speed_bound();
+        for b1 in 0..b_n {
+            for b2 in b1 + 1..b_n {
+                let mut per_step = Vec::new();
+                for t in 0..t_n.saturating_sub(1) {
+                    let dt = self.dt[t];
+                    let side: [Var; 6] = std::array::from_fn(|_| self.m.binary());
+                    self.m.eq(sum_vars(&side) - 1.0);
+                    let (lo, hi) = self.world.bounds;
+                    let c = [
+                        self.m.continuous(lo[0], hi[0]),
+                        self.m.continuous(lo[1], hi[1]),
+                        self.m.continuous(lo[2], hi[2]),
+                    ];
+                    let points = |b: usize, k: usize| -> [Expr; 3] {
+                        let (p, q, v) = (
+                            self.v.box_position[b][t][k],
+                            self.v.box_position[b][t + 1][k],
+                            self.v.box_velocity[b][t][k],
+                        );
+                        [p.into(), q.into(), Expr::from(p) + (dt / 2.0) * v]
+                    };
+                    for k in 0..3 {
+                        let (h1, h2) = (
+                            self.s.boxes[b1].size[k] / 2.0,
+                            self.s.boxes[b2].size[k] / 2.0,
+                        );
+                        let m = 2.0 * (span[k] + vmax * dt) + h1 + h2;
+                        for (i, sign) in [1.0, -1.0].into_iter().enumerate() {
+                            let on = Expr::from(side[2 * k + i]);
+                            for p in points(b1, k) {
+                                // σ(P_k − c) ≥ h1 when on.
+                                implies_le(
+                                    &mut self.m,
+                                    h1 - sign * (p - Expr::from(c[k])),
+                                    on.clone(),
+                                    m,
+                                );
+                            }
+                            for q in points(b2, k) {
+                                implies_le(
+                                    &mut self.m,
+                                    h2 - sign * (Expr::from(c[k]) - q),
+                                    on.clone(),
+                                    m,
+                                );
+                            }
+                        }
+                    }
+                    per_step.push(side);
+                }
+                self.v.box_pair_side.push(((b1, b2), per_step));
             }
         }
     }
@@ -1144,9 +1279,7 @@ impl Builder<'_> {
                 for face in 0..BOX_FACES {
                     let o = face_offset(size, face);
                     let tau = self.v.latch_moment[b][face][t];
-                    let arms_here = self.box_conns(t, |c| {
-                        c.box_index == b && c.face == face && c.kind == ContactKind::Arm
-                    });
+                    let (loaded, arms_here) = self.loaded_latches(b, face, t);
                     for d in directions() {
                         let e = dot_var(*d, tau);
                         let lim = tmax * inner;
@@ -1157,18 +1290,15 @@ impl Builder<'_> {
                         moment[k] += Expr::from(tau[k]);
                     }
                     let f = self.v.force[b][face][t];
-                    // Mounts carry no force.
-                    let conns = self.box_conns(t, |c| {
-                        c.box_index == b && c.face == face && c.kind.carries_force()
-                    });
                     let legs = self.box_conns(t, |c| {
                         c.box_index == b && c.face == face && c.kind == ContactKind::Leg
                     });
-                    // Shutdown and polyhedral inner ‖f‖ ≤ f_max.
+                    // Shutdown (no loaded latch, no force) and polyhedral
+                    // inner ‖f‖ ≤ f_max.
                     for d in directions() {
                         let e = dot_var(*d, f);
-                        self.m.le(e.clone() - fmax * inner * sum_vars(&conns));
-                        self.m.le(-e - fmax * inner * sum_vars(&conns));
+                        self.m.le(e.clone() - fmax * inner * sum_vars(&loaded));
+                        self.m.le(-e - fmax * inner * sum_vars(&loaded));
                     }
                     // A leg pushes only while its foot stands on a floor (or on
                     // an add-leg): f_z ≤ f_max·(1 − leg[l,s] + support[l]).
@@ -1255,9 +1385,79 @@ impl Builder<'_> {
                             2.0 * vmax,
                         );
                     }
+                    // A landing (stable at t+1) is stopped by the floor's
+                    // impulse with no restitution and no slip: v⁻_z ≤ 0 and
+                    // v⁻ in the friction cone of c = margin·μ, as its inner
+                    // octagon: n_i·v⁻_xy ≤ c·cos(π/8)·(−v⁻_z) with
+                    // n_i = (cos θ_i, sin θ_i), θ_i = (2i + 1)·π/8.
+                    let landed = Expr::from(self.v.box_mode[b][t + 1][0]);
+                    let c = LANDING_MARGIN * mu;
+                    let apothem = c * (std::f64::consts::PI / 8.0).cos();
+                    implies_le(&mut self.m, arr[2].into(), landed.clone(), vmax);
+                    for i in 0..8 {
+                        let theta = (2 * i + 1) as f64 * std::f64::consts::PI / 8.0;
+                        implies_le(
+                            &mut self.m,
+                            theta.cos() * arr[0]
+                                + theta.sin() * Expr::from(arr[1])
+                                + apothem * arr[2],
+                            landed.clone(),
+                            vmax * (1.0 + c),
+                        );
+                    }
+                } else {
+                    // The plan ends at rest: every box still, and one that is
+                    // not on a floor held in static equilibrium, Σ f = m g ẑ
+                    // (its moment balance holds by the rows above).
+                    for k in 0..3 {
+                        self.m.fix(vel[k], 0.0);
+                        let mut e = total[k].clone();
+                        if k == 2 {
+                            e -= mass * g * (1.0 - Expr::from(mode[0]));
+                        }
+                        self.m.eq(e);
+                    }
                 }
             }
         }
+    }
+
+    /// The latches on face `face` of box `b` that carry its force at knot t,
+    /// all kinds and then the arms: one continuous y ∈ [0, 1] per arm or leg
+    /// latch c, y ≤ c[t]. A force at t acts over the step [t, t+1], so its
+    /// latch is closed at t+1 too: y ≤ Σ (the same unit end on the same face
+    /// at t+1); and a stable or free box takes no force: Σ y ≤ z_manip +
+    /// z_quad. At the last knot there is no step after.
+    fn loaded_latches(&mut self, b: usize, face: usize, t: usize) -> (Vec<Var>, Vec<Var>) {
+        let latches: Vec<BoxAnchorVar> = self.v.box_anchor[t]
+            .iter()
+            .filter(|c| c.box_index == b && c.face == face && c.kind.carries_force())
+            .copied()
+            .collect();
+        let next = self.v.box_anchor.get(t + 1).cloned();
+        let (mut all, mut arms) = (Vec::new(), Vec::new());
+        for c in latches {
+            let y = self.m.continuous(0.0, 1.0);
+            self.m.le(y - c.var);
+            if let Some(next) = &next {
+                let kept: Vec<Var> = next
+                    .iter()
+                    .filter(|n| {
+                        (n.unit, n.end, n.box_index, n.face) == (c.unit, c.end, b, face)
+                            && n.kind.carries_force()
+                    })
+                    .map(|n| n.var)
+                    .collect();
+                self.m.le(y - sum_vars(&kept));
+            }
+            all.push(y);
+            if c.kind == ContactKind::Arm {
+                arms.push(y);
+            }
+        }
+        let mode = self.v.box_mode[b][t];
+        self.m.le(sum_vars(&all) - mode[2] - mode[3]);
+        (all, arms)
     }
 
     /// Continuity: a connection made at t is kept for n knots (or to the end).

@@ -229,6 +229,13 @@ pub struct StepModes {
     pub box_modes: Vec<BoxMode>,
     /// Region of each box (all corners inside).
     pub box_regions: Vec<usize>,
+    /// Region holding each box's path over the step to the next knot (None
+    /// at the last knot).
+    pub box_path_regions: Vec<Option<usize>>,
+    /// Per pair of boxes (b1, b2), the axis-aligned plane that separates
+    /// their paths over the step to the next knot: (b1, b2, axis k, σ) with
+    /// box b1 on the σ = ±1 side of b2 along axis k (none at the last knot).
+    pub box_pair_sides: Vec<(usize, usize, usize, f64)>,
     /// Mode of each unit.
     pub unit_modes: Vec<UnitMode>,
     /// Region of each joint point, per unit.
@@ -239,6 +246,10 @@ pub struct StepModes {
     pub wall: Vec<(usize, End, usize)>,
     /// Latches to box anchors: (unit, end, box, face, kind).
     pub box_anchor: Vec<(usize, End, usize, usize, ContactKind)>,
+    /// The arm and leg latches of `box_anchor` that are open at the next
+    /// knot: (unit, end, box, face). A force acts over its whole step, so
+    /// these carry none.
+    pub opening: Vec<(usize, End, usize, usize)>,
     /// Unit-to-unit chains.
     pub chains: Vec<Chain>,
 }
@@ -275,6 +286,33 @@ impl StepModes {
             }
         }
         None
+    }
+
+    /// Whether box `b` is carried (manipulated or a quadruped body), so its
+    /// arm and leg latches carry force. At the knot where a carried box
+    /// becomes stable or free its latches may still be closed (the force of
+    /// the knot before acts until then), but they carry none.
+    pub fn is_carried(&self, b: usize) -> bool {
+        matches!(
+            self.box_modes.get(b),
+            Some(BoxMode::Manipulated | BoxMode::QuadrupedBody)
+        )
+    }
+
+    /// Whether the latch of unit `l`'s end `e` on face `face` of box `b`
+    /// carries a contact force at this knot: an arm or leg latch
+    /// (`kind`) on a carried box ([`StepModes::is_carried`]) that is still
+    /// closed at the next knot (not in [`StepModes::opening`]).
+    pub fn is_loaded(&self, l: usize, e: End, b: usize, face: usize, kind: ContactKind) -> bool {
+        kind.carries_force() && self.is_carried(b) && !self.opening.contains(&(l, e, b, face))
+    }
+
+    /// The box-anchor latches that carry a contact force at this knot
+    /// ([`StepModes::is_loaded`]).
+    pub fn loaded_latches(&self) -> impl Iterator<Item = &(usize, End, usize, usize, ContactKind)> {
+        self.box_anchor
+            .iter()
+            .filter(|c| self.is_loaded(c.0, c.1, c.2, c.3, c.4))
     }
 
     /// The unit-end holding box anchor (b, s), if any.

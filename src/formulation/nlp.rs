@@ -17,7 +17,7 @@ use std::collections::BTreeMap;
 use super::{BoxMode, ContactKind, Family, StepModes, UnitMode};
 use crate::model::{
     corner_offsets, cross, dot, face_offset, sub, End, World, BOX_FACES, FACE_NORMALS, FRAMES,
-    LINKS,
+    LANDING_MARGIN, LINKS,
 };
 use crate::scenario::{JointAxis, Scenario};
 use crate::solve::expr::{const3, cross3, dot3, vec3, Vec3};
@@ -444,9 +444,11 @@ impl<'a> NlpBuilder<'a> {
             let sg = end_sign(e);
             let xe = kv.axes[l][e.link()];
             self.fix3(xe, [-sg * n[0], -sg * n[1], -sg * n[2]]);
-            if !kind.carries_force() {
-                // Mounted: pinned to the face centre, the end link pointing
-                // into the face, and nothing else (the box is stable).
+            if !modes.is_loaded(l, e, b, face, kind) {
+                // Mounted, a latch still closed on a box that has just
+                // become stable or free, or one that opens before the next
+                // knot: pinned to the face centre, the end link pointing
+                // into the face, and no force.
                 continue;
             }
             let f = self.var3(
@@ -696,7 +698,9 @@ impl<'a> NlpBuilder<'a> {
             let mut moment: Vec3 = [Expr::zero(), Expr::zero(), Expr::zero()];
             let mut any = false;
             for face in 0..BOX_FACES {
-                let Some((l, e, kind)) = modes.holder(b, face).filter(|h| h.2.carries_force())
+                let Some((l, e, kind)) = modes
+                    .holder(b, face)
+                    .filter(|&(l, e, kind)| modes.is_loaded(l, e, b, face, kind))
                 else {
                     continue;
                 };
@@ -786,6 +790,18 @@ impl<'a> NlpBuilder<'a> {
                     self.knots[t].box_arrival[b] = Some(a);
                     if modes[t].box_modes[b] != BoxMode::Stable {
                         self.eq3(vec3(v), vec3(a), Family::Dynamics);
+                    } else if modes[t - 1].box_modes[b] != BoxMode::Stable {
+                        // A landing: v⁻_z ≤ 0 and v⁻ inside the friction
+                        // cone of margin·μ (no restitution, no slip). A box
+                        // that stays stable arrives at rest by the dynamics
+                        // rows, so it needs no (degenerate) cone.
+                        let c = LANDING_MARGIN * s.limits.friction;
+                        self.model.le(Expr::from(a[2]), fam(Family::Dynamics));
+                        self.model.le(
+                            Expr::product(a[0], a[0], 1.0) + Expr::product(a[1], a[1], 1.0)
+                                - Expr::product(a[2], a[2], c * c),
+                            fam(Family::Dynamics),
+                        );
                     }
                     // ‖v⁻[t]‖ ≤ v_box (`limits.box_speed`, as the checker
                     // applies it; v[t] is v⁻[t] or zero).
@@ -824,6 +840,8 @@ impl<'a> NlpBuilder<'a> {
                     );
                 }
             }
+            self.box_path(t, dt[t], &modes[t], &modes[t + 1]);
+            self.box_pairs_apart(t, dt[t], &modes[t]);
             for l in 0..s.units.count {
                 let vp = s.limits.point_speed * dt[t];
                 for j in 0..FRAMES {
@@ -840,6 +858,100 @@ impl<'a> NlpBuilder<'a> {
                     self.model.le(dot3(&d, &d) - vg * vg, fam(Family::Speed));
                 }
             }
+        }
+        if let Some(last) = modes.last() {
+            self.rest_at_end(last);
+        }
+    }
+
+    /// The path of every box over step t → t+1 in its path region: the
+    /// Bézier control points p[t], p[t] + v[t]·Δt/2 and p[t+1], with the
+    /// box's extent, inside `modes_t.box_path_regions` (their hull holds the
+    /// path). Rows that the knots' own region rows already give are left
+    /// out (a repeated active row would make the gradients dependent), and
+    /// so is the middle point of a box at rest at t (it is p[t]).
+    fn box_path(&mut self, t: usize, dt: f64, modes_t: &StepModes, modes_next: &StepModes) {
+        let s = self.s;
+        for (b, spec) in s.boxes.iter().enumerate() {
+            let Some(r) = modes_t.box_path_regions.get(b).copied().flatten() else {
+                continue;
+            };
+            let half = [spec.size[0] / 2.0, spec.size[1] / 2.0, spec.size[2] / 2.0];
+            let facets = self.world.regions[r].shrunk_facets(half);
+            let (k0, k1) = (&self.knots[t], &self.knots[t + 1]);
+            let (p0, p1) = (vec3(k0.box_position[b]), vec3(k1.box_position[b]));
+            let v0 = k0.box_velocity[b].expect("set by add_couplings");
+            let ends = [
+                (p0.clone(), modes_t.box_regions[b], modes_t.box_modes[b]),
+                (p1, modes_next.box_regions[b], modes_next.box_modes[b]),
+            ];
+            for (p, own, mode) in ends {
+                let stable = mode == BoxMode::Stable && self.world.floors[own].is_some();
+                let mut seen = self.world.regions[own].shrunk_facets(half);
+                self.facet_rows(&p, &facets, stable, &mut seen, Family::Regions);
+            }
+            if modes_t.box_modes[b] != BoxMode::Stable {
+                let mid: Vec3 = std::array::from_fn(|k| p0[k].clone() + (dt / 2.0) * v0[k]);
+                self.facet_rows(&mid, &facets, false, &mut Vec::new(), Family::Regions);
+            }
+        }
+    }
+
+    /// Two boxes' paths over step t → t+1 on the two sides of the MIP's
+    /// axis-aligned plane x_k = c (`modes_t.box_pair_sides`, c free):
+    /// σ·(P_k − c) ≥ h1_k for the Bézier control points P of box b1's path
+    /// and σ·(c − Q_k) ≥ h2_k for those of b2 (the middle point only for a
+    /// box that moves at t).
+    fn box_pairs_apart(&mut self, t: usize, dt: f64, modes_t: &StepModes) {
+        let s = self.s;
+        let (lo, hi) = self.world.bounds;
+        for &(b1, b2, k, sign) in &modes_t.box_pair_sides {
+            let at = |b: usize| self.model.initial[self.knots[t].box_position[b][k].index()];
+            let c = self.model.var(lo[k], hi[k], 0.5 * (at(b1) + at(b2)));
+            for (b, away) in [(b1, sign), (b2, -sign)] {
+                let half = s.boxes[b].size[k] / 2.0;
+                let (k0, k1) = (&self.knots[t], &self.knots[t + 1]);
+                let p0 = k0.box_position[b][k];
+                let mut points = vec![Expr::from(p0), Expr::from(k1.box_position[b][k])];
+                if modes_t.box_modes[b] != BoxMode::Stable {
+                    let v0 = k0.box_velocity[b].expect("set by add_couplings")[k];
+                    points.push(Expr::from(p0) + (dt / 2.0) * v0);
+                }
+                for p in points {
+                    // away·(P − c) ≥ half.
+                    self.model
+                        .le(half - away * (p - Expr::from(c)), fam(Family::Collision));
+                }
+            }
+        }
+    }
+
+    /// The plan ends at rest: at the last knot every box has v = 0 (fixed
+    /// by the caller for a stable box) and one that is not stable is held
+    /// in static equilibrium, Σ f = m g ẑ.
+    fn rest_at_end(&mut self, modes_last: &StepModes) {
+        let s = self.s;
+        let Some(last) = self.knots.last().cloned() else {
+            return;
+        };
+        for (b, spec) in s.boxes.iter().enumerate() {
+            if let Some(v) = last.box_velocity[b] {
+                self.fix3(v, [0.0; 3]);
+            }
+            if modes_last.box_modes[b] == BoxMode::Stable {
+                continue;
+            }
+            let mut total: Vec3 = [Expr::zero(), Expr::zero(), Expr::zero()];
+            for (_, f) in last.forces.range((b, 0, 0)..(b + 1, 0, 0)) {
+                for k in 0..3 {
+                    total[k] += Expr::from(f[k]);
+                }
+            }
+            let [fx, fy, fz] = total;
+            self.model.eq(fx, fam(Family::Dynamics));
+            self.model.eq(fy, fam(Family::Dynamics));
+            self.model
+                .eq(fz - spec.mass * s.limits.gravity, fam(Family::Dynamics));
         }
     }
 

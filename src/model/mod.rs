@@ -16,6 +16,12 @@ pub const LINKS: usize = 7;
 /// Number of side-face anchors of a box.
 pub const BOX_FACES: usize = 4;
 
+/// The planner's share of the friction cone at a landing: a box becomes
+/// stable only with arrival velocity v⁻ inside the cone of
+/// `LANDING_MARGIN`·μ, |v⁻_t| ≤ `LANDING_MARGIN`·μ·(−v⁻_n), so that a
+/// soft-contact simulator does not slide it. The checker tests the cone of μ.
+pub const LANDING_MARGIN: f64 = 0.9;
+
 /// One end of a unit; either may latch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum End {

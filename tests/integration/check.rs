@@ -280,16 +280,21 @@ fn plan_hold3(extra: &str) -> Plan {
     )
 }
 
-/// T = 3, the arm lets go at knot 2: the unit is back at its knot-0 pose and
-/// the box is stable again (it never moved: a = 0 during step 1).
-fn plan_release3(extra: &str) -> Plan {
-    let mut k2 = knot0();
-    k2.index = 2;
-    k2.time = 2.0;
-    k2.dt = None;
+/// T = 4: the box is set down at knot 2 (stable again; it never moved: a = 0
+/// during step 1), where the arm is still latched, carrying no force, since
+/// the force of knot 1 acts until knot 2; at knot 3 the arm has let go and
+/// the unit is back at its knot-0 pose.
+fn plan_release4(extra: &str) -> Plan {
+    let mut k2 = knot_held(2, Some(1.0));
+    k2.boxes[0].mode = BoxMode::Stable;
+    k2.forces.clear();
+    let mut k3 = knot0();
+    k3.index = 3;
+    k3.time = 3.0;
+    k3.dt = None;
     envelope(
-        scenario_a(3, extra),
-        vec![knot0(), knot_held(1, Some(1.0)), k2],
+        scenario_a(4, extra),
+        vec![knot0(), knot_held(1, Some(1.0)), k2, k3],
     )
 }
 
@@ -340,8 +345,11 @@ fn fixture_passes_every_family_in_order() {
             "forces",
             "moments",
             "dynamics",
+            "landing",
+            "path",
             "speed",
-            "goal"
+            "goal",
+            "rest"
         ]
     );
     for f in &r.families {
@@ -493,11 +501,13 @@ fn reflected_rotation_fails_kinematics() {
 #[test]
 fn force_of_25_newton_fails_forces() {
     let mut p = plan_a();
-    // Still balanced in moment (τ = −(o × f) = (0, −3.75, 0), ‖τ‖ ≤ 5), so only
-    // the force bound is broken: 25 − 20 = 5 N.
+    // Still balanced in moment (τ = −(o × f) = (0, −3.75, 0), ‖τ‖ ≤ 5), so
+    // the force bound is broken, 25 − 20 = 5 N, and, at the last knot, the
+    // box is no longer held at rest: 25 − 4.905 = 20.095 N too much.
     p.steps[1].forces[0] = arm_force([0.0, 0.0, 25.0]);
-    let r = assert_only(&p, &["forces"]);
+    let r = assert_only(&p, &["forces", "rest"]);
     assert!((family(&r, "forces").max_violation - 5.0).abs() < 1e-12);
+    assert!((family(&r, "rest").max_violation - 20.095).abs() < 1e-9);
 }
 
 #[test]
@@ -565,7 +575,8 @@ fn leg_connection_on_manipulated_box_fails_logic() {
         contact: ContactKind::Leg,
     };
     p.steps[1].forces.clear(); // keep `forces`/`moments` out of it
-    let r = assert_only(&p, &["logic"]);
+                               // (without its force the box is not held at rest at the last knot)
+    let r = assert_only(&p, &["logic", "rest"]);
     assert_eq!(family(&r, "logic").max_violation, 1.0);
     assert!(
         family(&r, "logic").worst.contains("leg"),
@@ -585,20 +596,22 @@ fn logic_rules_each_break_alone() {
         "{}",
         family(&r, "logic").worst
     );
-    // A stable box may host no arm.
+    // A stable box may host no arm (it was not carried the knot before).
     let mut p = plan_a();
     p.steps[1].boxes[0].mode = BoxMode::Stable;
+    p.steps[1].forces.clear();
     let r = assert_only(&p, &["logic"]);
     assert!(
         family(&r, "logic").worst.contains("manipulated"),
         "{}",
         family(&r, "logic").worst
     );
-    // A manipulated box needs an arm.
+    // A manipulated box needs an arm (and, unheld at the last knot, is not
+    // at rest).
     let mut p = plan_a();
     p.steps[1].units[0].connections.remove(1);
     p.steps[1].forces.clear();
-    let r = assert_only(&p, &["logic"]);
+    let r = assert_only(&p, &["logic", "rest"]);
     assert!(
         family(&r, "logic").worst.contains("no arm holds it"),
         "{}",
@@ -655,10 +668,11 @@ fn rule_12_a_stable_box_hosts_mounted_units_only() {
     // Mounted on a stable box: allowed (latched at the face centre, the end
     // link into the face, the box at rest on the floor).
     assert_passes(&plan_mounted());
-    // Mounted on a manipulated box: rule 12 (and no arm holds it).
+    // Mounted on a manipulated box: rule 12 (and no arm holds it, so at the
+    // last knot nothing holds it at rest).
     let mut p = plan_mounted();
     p.steps[1].boxes[0].mode = BoxMode::Manipulated;
-    let r = assert_only(&p, &["logic"]);
+    let r = assert_only(&p, &["logic", "rest"]);
     assert!(
         family(&r, "logic")
             .worst
@@ -703,16 +717,16 @@ fn continuity_is_a_minimum_dwell() {
     // T = 3 holding at knots 1 and 2: passes with the default n = 3 (clipped
     // at the horizon).
     assert_passes(&plan_hold3(""));
-    // Letting go at knot 2 breaks n = 3 (the connection made at knot 1 must
-    // be there at knots 1 and 2) ...
-    let r = assert_only(&plan_release3(""), &["logic"]);
+    // Letting go at knot 3 breaks n = 3 (the connection made at knot 1 must
+    // be there at knots 1 to 3) ...
+    let r = assert_only(&plan_release4(""), &["logic"]);
     assert!(
         family(&r, "logic").worst.contains("continuity"),
         "{}",
         family(&r, "logic").worst
     );
-    // ... and is fine with n = 1.
-    assert_passes(&plan_release3("[limits]\ncontinuity = 1"));
+    // ... and is fine with n = 2.
+    assert_passes(&plan_release4("[limits]\ncontinuity = 2"));
 }
 
 #[test]
@@ -745,11 +759,115 @@ fn dynamics_accepts_the_exact_trapezoid() {
     assert!(failed(&r).contains(&"latching"));
     p.steps[2].boxes[0].velocity = [0.0, 0.0, 2.0];
     assert!((family(&check_plan(&p, TOL), "dynamics").max_violation - 0.19).abs() < 1e-9);
-    // A stable box must be at rest.
-    let mut p = plan_release3("[limits]\ncontinuity = 1");
+    // A stable box must be at rest; one sliding on at 0.1 m/s also arrives
+    // at knot 3 sideways with no speed down, outside the friction cone.
+    let mut p = plan_release4("[limits]\ncontinuity = 1");
     p.steps[2].boxes[0].velocity = [0.1, 0.0, 0.0];
-    let r = assert_only(&p, &["dynamics"]);
+    let r = assert_only(&p, &["dynamics", "landing"]);
     assert!((family(&r, "dynamics").max_violation - 0.1).abs() < 1e-12);
+    assert!((family(&r, "landing").max_violation - 0.1).abs() < 1e-12);
+}
+
+#[test]
+fn a_force_needs_its_latch_until_the_next_knot() {
+    // Fixture release4 with the arm gone already at knot 2: the 4.905 N of
+    // knot 1 would act over step 1 → 2 with no latch at its end.
+    let mut p = plan_release4("[limits]\ncontinuity = 1");
+    let mut k2 = knot0();
+    k2.index = 2;
+    k2.time = 2.0;
+    p.steps[2] = k2;
+    let r = assert_only(&p, &["forces"]);
+    let f = family(&r, "forces");
+    assert!((f.max_violation - MG).abs() < 1e-12, "{f:?}");
+    assert!(
+        f.worst.contains("the latch is open at knot 2"),
+        "{}",
+        f.worst
+    );
+    // At the release knot the latch may stay closed on the stable box, but
+    // it carries no force.
+    assert_passes(&plan_release4("[limits]\ncontinuity = 1"));
+    let mut p = plan_release4("[limits]\ncontinuity = 1");
+    p.steps[2].forces.push(arm_force([0.0, 0.0, 1.0]));
+    let r = check_plan(&p, TOL);
+    let f = family(&r, "forces");
+    assert!((f.max_violation - 1.0).abs() < 1e-12, "{f:?}");
+    assert!(f.worst.contains("not carried"), "{}", f.worst);
+}
+
+/// Fixture release4 with the box pushed sideways at knot 1 by `fx` N (its
+/// weight still held): it arrives at knot 2 with v⁻ = (fx/m, 0, 0) and lands.
+fn plan_slid(fx: f64) -> Plan {
+    let mut p = plan_release4("[limits]\ncontinuity = 1");
+    let a = fx / 0.5;
+    p.steps[1].forces[0] = arm_force([fx, 0.0, MG]);
+    for t in 2..4 {
+        p.steps[t].boxes[0].position[0] += a / 2.0;
+    }
+    p
+}
+
+#[test]
+fn a_sideways_landing_fails_landing() {
+    // 0.05 N sideways: v⁻ = (0.1, 0, 0) at knot 2 with no speed down, so no
+    // friction impulse can stop it (μ·0 = 0): 0.1 m/s too fast.
+    let r = check_plan(&plan_slid(0.05), TOL);
+    let f = family(&r, "landing");
+    assert!((f.max_violation - 0.1).abs() < 1e-12, "{f:?}");
+    assert!(f.worst.contains("knot 2, box 0: lands with"), "{}", f.worst);
+    assert!(
+        family(&r, "dynamics").passed,
+        "{:?}",
+        family(&r, "dynamics")
+    );
+    // Without the push the landing is a set-down at rest.
+    assert!(family(&check_plan(&plan_slid(0.0), TOL), "landing").passed);
+}
+
+#[test]
+fn a_path_that_leaves_the_regions_between_knots_fails_path() {
+    // T = 4, held at knots 1–3: pushed +x at knot 1 (a = 1.4 m/s²) and
+    // braked at knot 2 (−2.8 m/s²). Knot 2 (x = 1.836, the box to 1.986) and
+    // knot 3 (the same) lie in the floor region (x ≤ 2), but mid-step 2 → 3
+    // the box reaches x = 1.836 + 1.4·½ − 2.8·⅛ = 2.186, its far side 0.336 m
+    // beyond the region.
+    let mut p = envelope(
+        scenario_a(4, ""),
+        vec![
+            knot0(),
+            knot_held(1, Some(1.0)),
+            knot_held(2, Some(1.0)),
+            knot_held(3, None),
+        ],
+    );
+    p.steps[1].forces[0] = arm_force([0.7, 0.0, MG]);
+    p.steps[2].forces[0] = arm_force([-1.4, 0.0, MG]);
+    for t in 2..4 {
+        p.steps[t].boxes[0].position[0] = BOX_START[0] + 0.7;
+    }
+    p.steps[2].boxes[0].velocity = [1.4, 0.0, 0.0];
+    p.steps[3].boxes[0].velocity = [0.0, 0.0, 0.0];
+    p.steps[3].forces[0] = arm_force([0.0, 0.0, MG]);
+    let r = check_plan(&p, TOL);
+    let f = family(&r, "path");
+    assert!((f.max_violation - 0.336).abs() < 1e-9, "{f:?}");
+    assert!(f.worst.contains("knots 2→3"), "{}", f.worst);
+    assert!(family(&r, "regions").passed, "{:?}", family(&r, "regions"));
+}
+
+#[test]
+fn a_box_still_moving_at_the_end_fails_rest() {
+    // plan_hold3 with the box thrown up at knot 1 (6 N): at the last knot it
+    // rises at 2.19 m/s while the arm holds only its weight.
+    let mut p = plan_hold3("");
+    p.steps[1].forces[0] = arm_force([0.0, 0.0, 6.0]);
+    p.steps[2].boxes[0].position[2] = 0.15 + 0.5 * 2.19;
+    p.steps[2].boxes[0].velocity = [0.0, 0.0, 2.19];
+    let r = check_plan(&p, TOL);
+    let f = family(&r, "rest");
+    assert!((f.max_violation - 2.19).abs() < 1e-9, "{f:?}");
+    assert!(f.worst.contains("a plan ends at rest"), "{}", f.worst);
 }
 
 #[test]
@@ -818,11 +936,12 @@ fn too_fast_fails_speed() {
 #[test]
 fn ground_speed_of_free_units() {
     // Free at both knots, the base rolls 0.6 m in 1 s > 0.5 m/s.
-    let mut p = plan_release3("[limits]\ncontinuity = 1");
-    p.steps[2].units[0].frames = straight([0.1, -0.5, 0.0], X, Z);
-    p.steps[1] = knot0();
-    p.steps[1].index = 1;
-    p.steps[1].time = 1.0;
+    let mut p = plan_release4("[limits]\ncontinuity = 1");
+    for t in 1..3 {
+        p.steps[t] = knot0();
+        p.steps[t].index = t;
+        p.steps[t].time = t as f64;
+    }
     p.steps[1].units[0].frames = straight([0.7, -0.5, 0.0], X, Z);
     // x up to 1.686 leaves the start region, which only matters at knot 0.
     let r = assert_only(&p, &["speed"]);

@@ -5,8 +5,8 @@
 //! fixture plan (no planning). The MuJoCo replay is tests/integration/mujoco.rs.
 //! `limms export --rate`: retiming to the joint speed limit (the default)
 //! against `--plan-time`, on the quadruped-walk fixture (no box in flight:
-//! every interval stretchable) and the throwing fixture (a throw: kept
-//! intervals).
+//! every interval stretchable) and the throwing fixture (a throw, one
+//! flight from knot 5 to the landing at 12: kept intervals).
 
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -283,10 +283,23 @@ fn mjcf_has_the_scene_keyframes_and_latch_schedule() {
         expected.sort();
         assert_eq!(active, expected, "knot {t}");
     }
-    // The throw: the wall latch is held through the release, re-made after
-    // the unit let go at knots 5..8; the box latch twice.
-    let spans: Vec<(usize, usize)> = schedule.iter().map(|w| (w.first, w.last)).collect();
-    assert_eq!(spans, [(1, 4), (2, 4), (9, 12), (9, 11)]);
+    // The throw: the base holds the box's −x face at knots 2..4 and lets go
+    // at the release; the tip's wall latch is held from the grasp through
+    // the release to knot 6; then the unit swaps ends on the wall, its base
+    // on w1 at 7..9 and again at 13 (a re-made latch is a new weld).
+    let spans: Vec<(&str, usize, usize)> = schedule
+        .iter()
+        .map(|w| (w.name.as_str(), w.first, w.last))
+        .collect();
+    assert_eq!(
+        spans,
+        [
+            ("latch0:unit0.base~box:box/-x", 2, 4),
+            ("latch1:unit0.tip~anchor:w1", 2, 6),
+            ("latch2:unit0.base~anchor:w1", 7, 9),
+            ("latch3:unit0.base~anchor:w1", 13, 13),
+        ]
+    );
 }
 
 #[test]
@@ -305,7 +318,9 @@ fn mjcf_names_are_escaped() {
         format!("box:{weird}"),
         format!("box:{weird}/-x"),
         "anchor:w'1".to_string(),
-        format!("latch1:unit0.tip~box:{weird}/-x"),
+        format!("latch0:unit0.base~box:{weird}/-x"),
+        "latch1:unit0.tip~anchor:w'1".to_string(),
+        "latch3:unit0.base~anchor:w'1".to_string(),
     ] {
         assert!(names.contains(n.as_str()), "no {n:?} in {names:?}");
     }
@@ -544,10 +559,11 @@ fn retimed_curves_pass_through_the_plan_knots() {
     }
 }
 
-/// The throw of the throwing fixture: a box is free at knots 5–8 and 12,
-/// so the intervals 3–9 and 10–13 keep their planned durations (release
-/// and flight); the report names them and says the trajectory exceeds the
-/// limit because of them.
+/// The throw of the throwing fixture: the box is free at knots 5–11 (one
+/// flight from the release after knot 4 to the landing on the shelf at
+/// knot 12), so the intervals 3–12 keep their planned durations (release
+/// and flight) and only 0–3 and 12–13 stretch; the report names the kept
+/// ones and says the trajectory exceeds the limit because of them.
 #[test]
 fn retiming_keeps_the_intervals_of_a_throw() {
     use limms::formulation::BoxMode;
@@ -557,7 +573,7 @@ fn retiming_keeps_the_intervals_of_a_throw() {
     let free: Vec<usize> = (0..plan.steps.len())
         .filter(|&t| plan.steps[t].boxes[0].mode == BoxMode::Free)
         .collect();
-    assert_eq!(free, [5, 6, 7, 8, 12], "the fixture's flights");
+    assert_eq!(free, [5, 6, 7, 8, 9, 10, 11], "the fixture's flight");
     let traj = Trajectory::from_plan_with_timing(&plan, 50.0, Timing::Retimed).unwrap();
     let retiming = traj.retiming.as_ref().unwrap();
     let kept: Vec<(usize, KeepReason)> = retiming
@@ -575,11 +591,14 @@ fn retiming_keeps_the_intervals_of_a_throw() {
             (6, Flight),
             (7, Flight),
             (8, Flight),
-            (10, Release),
+            (9, Flight),
+            (10, Flight),
             (11, Flight),
-            (12, Flight),
         ]
     );
+    // The interval after the landing (12–13: the box at rest on the shelf)
+    // is no longer tied to the flight.
+    assert!(keep_rule(&plan, 12).is_none());
     for t in 0..plan.steps.len() - 1 {
         let planned = plan.steps[t + 1].time - plan.steps[t].time;
         let retimed = traj.knot_times[t + 1] - traj.knot_times[t];
@@ -613,14 +632,22 @@ fn retiming_keeps_the_intervals_of_a_throw() {
     assert!(!traj.within_speed_limit());
     let report = traj.speed_report();
     assert!(
-        report
-            .contains("9 kept: knots 3–4, box 0 about to be released; knots 4–9, box 0 in flight"),
+        report.contains(
+            "9 kept: knots 3–4, box 0 about to be released; knots 4–12, box 0 in flight)"
+        ),
         "{report}"
     );
-    assert!(
-        report.contains("kept interval knots 4–5 (box 0 in flight): unit 0 joint"),
-        "{report}"
-    );
+    for interval in [
+        "3–4 (box 0 about to be released)",
+        "4–5 (box 0 in flight)",
+        "11–12 (box 0 in flight)",
+    ] {
+        assert!(
+            report.contains(&format!("kept interval knots {interval}: unit 0 joint")),
+            "{report}"
+        );
+    }
+    assert!(!report.contains("kept interval knots 12–13"), "{report}");
     assert!(
         report.ends_with("9 kept interval(s) (a box in flight or about to be released keeps its planned timing) are over it"),
         "{report}"

@@ -167,6 +167,8 @@ fn modes(units: &[UnitMode], box_mode: BoxMode) -> StepModes {
     StepModes {
         box_modes: vec![box_mode],
         box_regions: vec![0],
+        box_path_regions: vec![None],
+        box_pair_sides: Vec::new(),
         unit_modes: units.to_vec(),
         point_regions: vec![[0; FRAMES]; units.len()],
         ground_contact: units
@@ -175,6 +177,7 @@ fn modes(units: &[UnitMode], box_mode: BoxMode) -> StepModes {
             .collect(),
         wall: Vec::new(),
         box_anchor: Vec::new(),
+        opening: Vec::new(),
         chains: Vec::new(),
     }
 }

@@ -993,8 +993,10 @@ fn latched_unit_keeps_its_other_end_on_the_outer_side_of_its_face() {
 /// with a twist among its interior joints (it is not planar).
 #[test]
 fn an_arm_holds_a_face_only_in_the_plane_of_its_anchor() {
+    // The plan ends at rest, so knot 2 is not the last one (the box could
+    // not rise in a last step that ends with v = 0).
     const T2: usize = 2;
-    let s = base(2);
+    let s = scenario(4, 1, 2);
     let held = |face: usize, z: f64| {
         move |v: &MipVars| {
             let mut f = arm_on_wall(v, T2, 0, Base, W1);
@@ -1050,8 +1052,10 @@ fn capacity_each_box_face_holds_at_most_one_unit() {
     // At knot 2: an arm from w2 (normal +x) holds the +y face only at w2's
     // height (an_arm_holds_a_face_only_in_the_plane_of_its_anchor), which the
     // box reaches by knot 2, not by knot 1.
+    // The plan ends at rest, so knot 2 is not the last one (the box could
+    // not rise in a last step that ends with v = 0).
     const T2: usize = 2;
-    let s = base(2);
+    let s = scenario(4, 1, 2);
     let arms = |v: &MipVars| {
         let mut f = arm_on_wall(v, T2, 0, Base, W1);
         f.push(on(anchor(v, T2, 0, Tip, MX, Arm)));

@@ -168,7 +168,8 @@ fn angles_are_unwrapped_across_knots() {
 fn a_latched_end_keeps_its_roll_and_the_twist_joint_takes_it() {
     // The planner's gauge: the end links share their neighbour's frame
     // (θ₁ = θ₆ = 0 in the frames). The fixture's unit 0 has its base on the
-    // wall anchor at knots 1…12 and its tip on the box at 2…4 and 9…11.
+    // box's −x face at knots 2…4 (boxes never rotate: a fixed latch too) and
+    // on the wall anchor at 7…9 and 13, its tip on the wall at 2…6.
     // Synthetic motion: the physical base frame R₀ is fixed and joint 1
     // turns; written in the planner's gauge, frame 0 turns with link 1.
     let robot = Robot::default();
@@ -189,15 +190,21 @@ fn a_latched_end_keeps_its_roll_and_the_twist_joint_takes_it() {
     };
     let p = plan_with_frames(gauge);
     let m = unit_motion(&p, 0).unwrap();
-    let on_wall = |t: usize| {
-        p.steps[t].units[0]
-            .connections
-            .iter()
-            .any(|c| c.end == EndName::Base && matches!(c.to, Target::WallAnchor { .. }))
+    let base_on = |t: usize, wall: bool| {
+        p.steps[t].units[0].connections.iter().any(|c| {
+            c.end == EndName::Base
+                && match c.to {
+                    Target::WallAnchor { .. } => wall,
+                    Target::BoxAnchor { face: 1, .. } => !wall,
+                    _ => false,
+                }
+        })
     };
-    let latched: Vec<usize> = (0..p.steps.len()).filter(|&t| on_wall(t)).collect();
-    assert_eq!(latched, [1, 2, 3, 4, 9, 10, 11, 12]);
-    for (first, last) in [(1, 4), (9, 12)] {
+    let on_box: Vec<usize> = (0..p.steps.len()).filter(|&t| base_on(t, false)).collect();
+    let on_wall: Vec<usize> = (0..p.steps.len()).filter(|&t| base_on(t, true)).collect();
+    assert_eq!(on_box, [2, 3, 4]);
+    assert_eq!(on_wall, [7, 8, 9, 13]);
+    for (first, last) in [(2, 4), (7, 9), (13, 13)] {
         for t in first..=last {
             // Base orientation constant over a latch; joint 1 moves as the synthetic one.
             assert!(
@@ -211,14 +218,22 @@ fn a_latched_end_keeps_its_roll_and_the_twist_joint_takes_it() {
             );
         }
     }
-    // Unlatched (knots 5…8) and at the knot it latches again (9), the
-    // twist holds its value and the free end turns instead.
-    for t in 5..=9 {
-        assert_eq!(m.angles[t][0], m.angles[4][0], "knot {t}");
+    // Before the first latch (knots 0…1), unlatched (5…6, 10…12) and at the
+    // knot it latches (2, 7 and 13, each to a different target than the
+    // knot before), the twist holds its value and the free end turns
+    // instead.
+    for (from, knots) in [(0, 1..=2), (4, 5..=7), (9, 10..=13)] {
+        for t in knots {
+            assert_eq!(m.angles[t][0], m.angles[from][0], "knot {t}");
+        }
     }
+    assert!(
+        (m.angles[4][0] - m.angles[0][0]).abs() > 0.1,
+        "joint 1 turned in the box latch"
+    );
     // The base does not roll in its latch: relative to the physical R₀ it
     // differs only by the (constant) twist at the latch knot.
-    let rel = mul(&transpose(&r0), &m.base[1].rotation);
+    let rel = mul(&transpose(&r0), &m.base[2].rotation);
     let roll = limms::motion::rotation::angle_about(Axis::X, &rel);
     assert!(max_diff(&rel, &limms::motion::rotation::about(Axis::X, roll)) < TOL);
     // FK of the recovered motion reproduces every position and the frames
@@ -246,7 +261,7 @@ fn the_fixture_plan_round_trips_to_its_own_violation_level() {
     let p = fixture();
     let robot = &p.scenario.robot;
     let m = unit_motion(&p, 0).unwrap();
-    // The checker puts the plan's kinematics violation at 4.5e-9.
+    // The checker puts the plan's kinematics violation at 1e-9.
     assert!(m.residual < 1e-7, "residual {}", m.residual);
     for t in 0..p.steps.len() {
         let fk = forward_kinematics(robot, &m.base[t], &m.angles[t]);
@@ -390,7 +405,18 @@ fn link_masses_from_the_config_replace_the_length_share() {
 
 #[test]
 fn the_checker_reports_executability_without_failing_the_plan() {
-    let p = fixture();
+    // The fixture was written with the section; a plan from before it (the
+    // fixture with the section taken out of its JSON) still reads, without it.
+    let fresh = fixture();
+    assert!(fresh.check.executability.is_some());
+    let mut json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(FIXTURE).unwrap()).unwrap();
+    let removed = json["check"]
+        .as_object_mut()
+        .unwrap()
+        .remove("executability");
+    assert!(removed.is_some(), "the fixture has the section");
+    let p = limms::output::plan_from_json(&json.to_string(), "old.json").unwrap();
     assert!(
         p.check.executability.is_none(),
         "an old plan reads without the section"
@@ -448,11 +474,22 @@ fn export_samples_at_the_rate_and_passes_through_the_knots() {
     let u = &traj.units[0];
     assert_eq!(u.samples.len(), (duration * 100.0).round() as usize + 1);
     assert_eq!(u.samples.len(), 301);
-    // At rest at both ends.
+    // At rest at both ends. The last knot is at 3.000000000000001 s (a sum
+    // of the dt), the last sample at 3 s, 1e-15 s before it; the fixture's
+    // last step turns joints at ~30 rad/s, so the cubic's velocity there is
+    // ~1e-12 rad/s, not 0: at the knot times themselves it is 0.
     for s in [&u.samples[0], u.samples.last().unwrap()] {
         assert!(
-            s.velocities.iter().all(|v| v.abs() < 1e-12),
+            s.velocities.iter().all(|v| v.abs() < 1e-9),
             "{:?}",
+            s.velocities
+        );
+    }
+    for time in [p.steps[0].time, duration] {
+        let s = traj.sample_at(0, time).unwrap();
+        assert!(
+            s.velocities.iter().all(|v| v.abs() < 1e-12),
+            "t = {time}: {:?}",
             s.velocities
         );
     }
@@ -519,15 +556,18 @@ fn latch_events_follow_the_connections() {
     use LatchAction::{Latch, Unlatch};
     assert_eq!(
         got,
+        // The fixture: the base grasps the box's −x face and the tip the
+        // wall at knot 2; the box is released at 5; the unit swaps ends on
+        // the wall at 7, lets go at 10 and latches its base again at 13 (the
+        // last knot: no final unlatch).
         vec![
-            (1, Latch, Base, &wall),
-            (2, Latch, Tip, &face),
-            (5, Unlatch, Base, &wall),
-            (5, Unlatch, Tip, &face),
-            (9, Latch, Base, &wall),
-            (9, Latch, Tip, &face),
-            (12, Unlatch, Tip, &face),
-            (13, Unlatch, Base, &wall),
+            (2, Latch, Base, &face),
+            (2, Latch, Tip, &wall),
+            (5, Unlatch, Base, &face),
+            (7, Latch, Base, &wall),
+            (7, Unlatch, Tip, &wall),
+            (10, Unlatch, Base, &wall),
+            (13, Latch, Base, &wall),
         ]
     );
     for e in &ev {
@@ -592,11 +632,24 @@ fn export_command_writes_csv_and_json() {
     assert_eq!(json["plan_duration"], json["duration"]);
     assert_eq!(json["rate"], 50.0);
     assert_eq!(json["units"][0]["samples"].as_array().unwrap().len(), 151);
-    assert_eq!(json["units"][0]["latch_events"][0]["event"], "latch");
-    assert_eq!(
-        json["units"][0]["latch_events"][0]["target"]["kind"],
-        "wall_anchor"
-    );
+    // The fixture's first latch events: at knot 2 the base on the box's −x
+    // face, then the tip on the wall anchor.
+    let events = &json["units"][0]["latch_events"];
+    assert_eq!(events.as_array().unwrap().len(), 7);
+    for (i, end, kind) in [(0, "base", "box_anchor"), (1, "tip", "wall_anchor")] {
+        let e = &events[i];
+        assert_eq!(
+            (&e["event"], &e["knot"], &e["end"], &e["target"]["kind"]),
+            (
+                &serde_json::json!("latch"),
+                &serde_json::json!(2),
+                &serde_json::json!(end),
+                &serde_json::json!(kind)
+            ),
+            "{e}"
+        );
+    }
+    assert_eq!(events[0]["target"]["face"], 1);
     // No temporary files left behind.
     let names: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()

@@ -102,23 +102,30 @@ fn mujoco_replays_the_throwing_plan() {
     assert_eq!(code, 0, "replay failed:\n{out}{err}");
     assert!(report["failures"].as_array().unwrap().is_empty());
     assert_eq!(report["keyframes"], 14);
+    // Base on the box 2..4, tip on w1 2..6, base on w1 7..9 and 13.
     assert_eq!(report["welds"], 4);
-    // Connections at knots 1..4 (1 + 3 × 2) and 9..12 (4 × 2 − 1).
-    assert_eq!(report["latched_end_checks"], 14);
+    // Connections at knots 2..4 (3 × 2), 5..6 (2 × 1), 7..9 (3 × 1), 13 (1).
+    assert_eq!(report["latched_end_checks"], 12);
     let worst = &report["worst"];
     for k in ["end_position", "frame_position", "box_position"] {
         assert!(worst[k].as_f64().unwrap() <= 1e-3, "{k}: {worst}");
     }
-    // The toss (knots 5..8 free, caught at 9) and the throw onto the shelf.
+    // One throw: free at knots 5..11, simulated from knot 5 until its first
+    // contact, on the shelf at the plan's landing time (knot 12, 2.9 s).
     let flights = report["flights"].as_array().unwrap();
-    assert_eq!(flights.len(), 2, "{flights:?}");
-    let landing = &flights[1];
+    assert_eq!(flights.len(), 1, "{flights:?}");
+    let landing = &flights[0];
     assert_eq!(landing["kind"], "landing");
     assert_eq!(
         (landing["from_knot"].as_u64(), landing["to_knot"].as_u64()),
-        (Some(12), Some(13))
+        (Some(5), Some(12))
     );
     assert_eq!(landing["contact"], serde_json::json!(["floor:shelf"]));
+    let (seen, planned) = (
+        landing["mujoco_time"].as_f64().unwrap(),
+        landing["plan_time"].as_f64().unwrap(),
+    );
+    assert!((seen - planned).abs() < 2e-3, "{landing}");
     for f in flights {
         let (d, tol) = (
             f["distance"].as_f64().unwrap(),
@@ -135,13 +142,13 @@ fn mujoco_replay_catches_a_moved_landing_and_anchor() {
     let dir = temp_dir("mujoco-tampered");
     let scene = export_scene(&dir);
     let mut plan = fixture();
-    plan.steps[13].boxes[0].position[0] += 5e-3;
+    plan.steps[12].boxes[0].position[0] += 5e-3;
     let moved = dir.join("landing.json");
     limms::output::write_plan(&moved, &plan).unwrap();
     let (code, out, err, report) = replay(&scene, &moved, &dir.join("r1.json"));
     assert_eq!(code, 1, "{out}{err}");
-    assert!(err.contains("landing from knot 12 to 13"), "{err}");
-    let d = report["flights"][1]["distance"].as_f64().unwrap();
+    assert!(err.contains("landing from knot 5 to 12"), "{err}");
+    let d = report["flights"][0]["distance"].as_f64().unwrap();
     assert!((d - 5e-3).abs() < 1e-3, "{d}");
 
     let mut plan = fixture();
@@ -150,7 +157,15 @@ fn mujoco_replay_catches_a_moved_landing_and_anchor() {
     limms::output::write_plan(&moved, &plan).unwrap();
     let (code, out, err, _) = replay(&scene, &moved, &dir.join("r2.json"));
     assert_eq!(code, 1, "{out}{err}");
-    assert!(err.contains("unit 0 base on anchor:w1: 0.005 m"), "{err}");
+    // Both ends that latch to w1: the tip (knots 2..6) and the base (7..9, 13).
+    assert!(
+        err.contains("knot 2 unit 0 tip on anchor:w1: 0.005 m"),
+        "{err}"
+    );
+    assert!(
+        err.contains("knot 7 unit 0 base on anchor:w1: 0.005 m"),
+        "{err}"
+    );
 }
 
 /// Scenario names with XML metacharacters and spaces survive into MuJoCo.
@@ -175,8 +190,8 @@ fn mujoco_compiles_escaped_names() {
 }
 
 /// A unit-unit latch (an add-arm chain): unit 1 stands straight out of
-/// unit 0's tip, its base latched there at knots 5..8 (listed on both
-/// units). The schedule has one weld for the pair, and the replay finds
+/// unit 0's tip, its base latched there at knots 8..11 (listed on both
+/// units; unit 0's tip is free there, off the wall from knot 7). The schedule has one weld for the pair, and the replay finds
 /// the ends together, the weld active exactly there and holding.
 #[test]
 fn mujoco_replays_a_unit_to_unit_latch() {
@@ -197,7 +212,7 @@ fn mujoco_replays_a_unit_to_unit_latch() {
         };
         second.frames = forward_kinematics(&robot, &base, &[0.3, 0.2, -0.1, 0.4, 0.0, 0.0]);
         second.connections.clear();
-        if (5..=8).contains(&t) {
+        if (8..=11).contains(&t) {
             step.units[0].connections.push(Connection {
                 end: EndName::Tip,
                 to: Target::Unit {
@@ -227,15 +242,15 @@ fn mujoco_replays_a_unit_to_unit_latch() {
         "{}",
         chain[0].name
     );
-    assert_eq!((chain[0].first, chain[0].last), (5, 8));
+    assert_eq!((chain[0].first, chain[0].last), (8, 11));
     let (scene_path, plan_path) = (dir.join("scene.xml"), dir.join("plan.json"));
     std::fs::write(&scene_path, &scene.xml).unwrap();
     limms::output::write_plan(&plan_path, &plan).unwrap();
     let (code, out, err, report) = replay(&scene_path, &plan_path, &dir.join("report.json"));
     assert_eq!(code, 0, "{out}{err}");
-    // 14 latched ends of unit 0 as before, plus both ends of the chain
+    // 12 latched ends of unit 0 as before, plus both ends of the chain
     // latch at 4 knots.
-    assert_eq!(report["latched_end_checks"], 14 + 8);
+    assert_eq!(report["latched_end_checks"], 12 + 8);
     assert!(
         report["worst"]["weld_residual"].as_f64().unwrap() < 1e-6,
         "{report}"

@@ -6,7 +6,9 @@
 use std::path::Path;
 
 use crate::common::{assert_no_temp_files, decode_png, fixture, limms, std_dev, temp_dir, FIXTURE};
-use limms::output::plots::{convergence_series, force_series, CONVERGENCE_SIZE, FORCES_SIZE};
+use limms::output::plots::{
+    convergence_series, force_series, Series, CONVERGENCE_SIZE, FORCES_SIZE,
+};
 
 #[test]
 fn fixture_plan_passes_the_checker() {
@@ -54,16 +56,13 @@ fn convergence_series_are_the_plans_residuals() {
     }
 }
 
-#[test]
-fn force_series_are_the_plans_force_norms() {
-    let p = fixture();
-    let series = force_series(&p);
+/// Every plotted point is the norm of the force the plan lists for that
+/// contact at that knot, and every listed force is plotted once.
+fn assert_series_are_the_force_norms(p: &limms::output::plan::Plan) -> Vec<Series> {
+    let series = force_series(p);
     let listed: usize = p.steps.iter().map(|s| s.forces.len()).sum();
     let plotted: usize = series.iter().map(|s| s.points.len()).sum();
     assert_eq!(plotted, listed);
-    // The throwing plan holds the box twice (before and after the throw): two
-    // runs of one contact.
-    assert!(series.len() >= 2);
     for s in &series {
         for &(t, n) in &s.points {
             let step = p.steps.iter().find(|st| st.time == t).expect("a knot time");
@@ -76,6 +75,52 @@ fn force_series_are_the_plans_force_norms() {
             assert_eq!(n, norm);
         }
     }
+    series
+}
+
+fn runs(series: &[Series]) -> Vec<(&str, Vec<f64>)> {
+    series
+        .iter()
+        .map(|s| (s.label.as_str(), s.points.iter().map(|p| p.0).collect()))
+        .collect()
+}
+
+#[test]
+fn force_series_are_the_plans_force_norms() {
+    // The throwing plan pushes the box with one contact (unit 0's base on
+    // face 1) at knots 2 and 3 (1.5 s, 2.0 s), before the throw: one run.
+    let p = fixture();
+    let series = assert_series_are_the_force_norms(&p);
+    assert_eq!(runs(&series), [("box 0 face 1 unit 0", vec![1.5, 2.0])]);
+    assert!(
+        series[0].points.iter().all(|&(_, n)| n > 1.0),
+        "{:?}",
+        series[0].points
+    );
+
+    // The fixture holds the box only once; a synthetic second grasp of the
+    // same contact at knots 9–10 (the knot-2 force copied there) is a second
+    // run with the same label, and a second contact (face 0 at knot 3, half
+    // the force) a series of its own, sorted after face 0 < face 1.
+    let mut q = p.clone();
+    let grasp = q.steps[2].forces[0].clone();
+    for t in [9, 10] {
+        q.steps[t].forces.push(grasp.clone());
+    }
+    let mut other = q.steps[3].forces[0].clone();
+    other.face = 0;
+    other.force = other.force.map(|x| x / 2.0);
+    q.steps[3].forces.push(other);
+    let series = assert_series_are_the_force_norms(&q);
+    let (t9, t10) = (q.steps[9].time, q.steps[10].time);
+    assert_eq!(
+        runs(&series),
+        [
+            ("box 0 face 0 unit 0", vec![2.0]),
+            ("box 0 face 1 unit 0", vec![1.5, 2.0]),
+            ("box 0 face 1 unit 0", vec![t9, t10]),
+        ]
+    );
 }
 
 #[test]

@@ -323,21 +323,24 @@ fn logic(p: &Plan) -> (bool, String) {
 
 #[test]
 fn the_checker_verifies_each_rule_kind_on_the_throwing_plan() {
-    // The fixture: unit 0 is an arm (base on w1) at knots 1–4 and 9–12,
-    // holding the box's −x face (1) with its tip at 2–4 and 9–11.
+    // The fixture: unit 0 is an arm at knots 2–9 and 13 (free at 0–1 and
+    // 10–12), holding the box's −x face (1) with its base at 2–4, its tip
+    // on w1 at 2–6, its base on w1 at 7–9 and 13.
     let base = fixture();
     assert!(logic(&base).0);
-    let cases: [(&str, bool, bool); 10] = [
+    let cases: [(&str, bool, bool); 12] = [
         ("unit0=free,arm", true, true),
-        ("unit0=arm@1..4", true, true),
-        ("unit0=arm@1..5", true, false),
-        ("unit0.base~anchor:w1@1..4", true, true),
-        ("unit0.tip~anchor:w1@1..4", true, false),
+        ("unit0=arm@2..9", true, true),
+        ("unit0=arm@2..10", true, false),
+        ("unit0.tip~anchor:w1@2..6", true, true),
+        ("unit0.base~anchor:w1@7..9", true, true),
+        ("unit0.base~anchor:w1@2..6", true, false),
         ("any~box.1@2..4", true, true),
+        ("any~box.1@2..5", true, false),
         ("any~box.1", false, false),
         ("any~box.0", false, true),
         ("count(arm)<=1", true, true),
-        ("count(arm)>=1@1..5", true, false),
+        ("count(arm)>=1@2..10", true, false),
     ];
     for (text, require, honoured) in cases {
         let mut p = base.clone();
@@ -362,18 +365,19 @@ fn the_checker_verifies_each_rule_kind_on_the_throwing_plan() {
     let mut p = base.clone();
     p.scenario.require.push(flag(
         &p.scenario,
-        "unit0.tip~anchor:w1@1..4",
+        "unit0.base~anchor:w1@2..6",
         "--require #1",
     ));
     let (_, worst) = logic(&p);
     assert!(
         worst.starts_with(
-            "knot 1: --require #1 (require unit 0 (tip end) is latched to anchor `w1`"
+            "knot 2: --require #1 (require unit 0 (base end) is latched to anchor `w1`"
         ),
         "{worst}"
     );
     assert!(
-        worst.contains("no matching connection; unit 0 has base end → wall anchor 0"),
+        worst
+            .contains("no matching connection; unit 0 has base end → box 0 face -x (arm), tip end → wall anchor 0"),
         "{worst}"
     );
 }
