@@ -658,14 +658,17 @@ fn until_first_solution(settings: &MipSettings) -> MipSettings {
 /// A start for the first MIP from the smallest team that can do the job:
 /// the MIP with units k.. parked, for k from [`crate::precheck::seed_team`]
 /// (the smallest team the pre-checks allow, raised to what a first lift
-/// needs) up to one less than the whole team. Returns the first solution (a
-/// feasible point of the full MIP, as parked units are merely idle) and the
-/// seconds spent.
+/// needs) up to one less than the whole team. Each team is tried by a direct
+/// search for a first solution and, when that finds none, by relax-and-fix
+/// over its knots (with `relax`'s window, whatever the model's size).
+/// Returns the first solution (a feasible point of the full MIP, as parked
+/// units are merely idle) and the seconds spent.
 fn seed_from_smaller_team(
     s: &Scenario,
     mip: &MipFormulation,
     backend: &dyn MipBackend,
     settings: &MipSettings,
+    relax: Option<RelaxAndFix>,
     stop: &std::sync::atomic::AtomicBool,
 ) -> (Option<Vec<f64>>, f64) {
     let mut seconds = 0.0;
@@ -686,6 +689,26 @@ fn seed_from_smaller_team(
         if let Some(x) = sol.values {
             return (Some(x), seconds);
         }
+        if let Some(rf) = relax {
+            let out = relax_and_fix(
+                &parked.model,
+                &parked.binaries_by_knot(),
+                rf.window,
+                backend,
+                &until_first_solution(settings),
+                stop,
+            );
+            seconds += out.seconds;
+            if std::env::var_os("LIMMS_DEBUG").is_some() {
+                eprintln!(
+                    "seed with {k} of {} units by relax-and-fix, {} knot(s) per window: {} after {} solve(s) in {:.1} s",
+                    s.units.count, rf.window, out.status, out.solves, out.seconds
+                );
+            }
+            if let Some(x) = out.values {
+                return (Some(x), seconds);
+            }
+        }
     }
     (None, seconds)
 }
@@ -704,8 +727,14 @@ fn first_start(
     let mut start = None;
     let mut first_seconds = 0.0;
     if settings.grow_team {
-        let (seed, seconds) =
-            seed_from_smaller_team(s, mip, mip_backend, &settings.first_mip, stop);
+        let (seed, seconds) = seed_from_smaller_team(
+            s,
+            mip,
+            mip_backend,
+            &settings.first_mip,
+            settings.relax_and_fix,
+            stop,
+        );
         start = seed;
         first_seconds = seconds;
     }

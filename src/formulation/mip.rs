@@ -557,11 +557,13 @@ impl Builder<'_> {
         ]
     }
 
-    /// Bound on box speeds: held boxes move with arm tips (≤ point_speed); a
-    /// falling box gains at most g·(total time).
+    /// Bound on box speeds per axis: held boxes move with arm tips (≤
+    /// point_speed); a falling box gains at most g·(total time); with
+    /// `limits.box_speed` set, that bound.
     fn speed_bound(&self) -> f64 {
         let total: f64 = self.dt.iter().sum();
-        self.s.limits.point_speed + self.s.limits.gravity * total + 1.0
+        let moving = self.s.limits.point_speed + self.s.limits.gravity * total + 1.0;
+        self.s.limits.box_speed.map_or(moving, |vb| vb.min(moving))
     }
 
     fn variables(&mut self) {
@@ -959,8 +961,10 @@ impl Builder<'_> {
         // acceleration the centre follows the quadratic Bézier curve with
         // control points p[t], p[t] + v[t]·Δt/2 and p[t+1], which lies in
         // their convex hull: all three, with the box's extent, in one region
-        // per step. The middle point leaves the workspace by at most
-        // v_max·Δt/2 per axis (its big-M).
+        // per step. The middle point is the chord's midpoint plus
+        // (v[t] − v⁻[t+1])·Δt/4 (by the trapezoid rule), so it leaves the
+        // workspace by at most min(2·v_max, a_max·Δt)·Δt/4 per axis (its
+        // big-M).
         let vmax = self.speed_bound();
         for b in 0..b_n {
             let half = [
@@ -970,11 +974,15 @@ impl Builder<'_> {
             ];
             for t in 0..t_n.saturating_sub(1) {
                 let dt = self.dt[t];
-                let (p, q, v) = (
+                let (p, q, v, arr) = (
                     self.v.box_position[b][t],
                     self.v.box_position[b][t + 1],
                     self.v.box_velocity[b][t],
+                    self.v.box_arrival[b][t + 1],
                 );
+                let a_max = BOX_FACES as f64 * self.s.limits.force_max / self.s.boxes[b].mass
+                    + self.s.limits.gravity;
+                let slack = (2.0 * vmax).min(a_max * dt) * dt / 4.0;
                 let regs: Vec<Var> = (0..self.world.regions.len())
                     .map(|_| self.m.binary())
                     .collect();
@@ -983,8 +991,9 @@ impl Builder<'_> {
                     for point in [p, q] {
                         self.inside_region(delta, r, half, 0.0, |n| dot_var(n, point));
                     }
-                    self.inside_region(delta, r, half, vmax * dt / 2.0, |n| {
-                        dot_var(n, p) + (dt / 2.0) * dot_var(n, v)
+                    self.inside_region(delta, r, half, slack, |n| {
+                        0.5 * (dot_var(n, p) + dot_var(n, q))
+                            + (dt / 4.0) * (dot_var(n, v) - dot_var(n, arr))
                     });
                 }
                 self.v.box_path_region[b].push(regs);
