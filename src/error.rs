@@ -149,6 +149,30 @@ pub enum Error {
     /// A plan file is malformed or inconsistent.
     #[error("plan: {0}")]
     Plan(String),
+    /// The physics engine of `limms simulate` cannot be run: the Python
+    /// interpreter is missing or cannot `import mujoco`.
+    #[error(
+        "cannot run the physics engine with `{}`: {detail}. Get it with \
+         `python3 -m venv .venv && .venv/bin/pip install {requirement}`, then pass \
+         `--python .venv/bin/python` or set LIMMS_PYTHON",
+        python.display()
+    )]
+    PhysicsUnavailable {
+        /// The interpreter tried.
+        python: PathBuf,
+        /// What went wrong (the OS error, or the last line of Python's stderr).
+        detail: String,
+        /// The pinned package, e.g. `mujoco==3.3.7`.
+        requirement: String,
+    },
+    /// The physics replay script ran but failed.
+    #[error("the physics replay failed ({status}): {stderr}")]
+    Physics {
+        /// Its exit status, or what about its report was wrong.
+        status: String,
+        /// Its stderr.
+        stderr: String,
+    },
     /// A plot or the viewer could not be drawn.
     #[error("{path}: cannot render: {message}")]
     Render {

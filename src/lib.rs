@@ -25,6 +25,7 @@ pub mod polish;
 pub mod precheck;
 pub mod progress;
 pub mod scenario;
+pub mod simulate;
 pub mod solve;
 
 pub use error::{Error, Result};

@@ -28,6 +28,7 @@ mod exit {
     pub const SOLVER_FAILURE: u8 = 4;
     pub const INTERRUPTED: u8 = 5;
     pub const IO: u8 = 6;
+    pub const PHYSICS: u8 = 7;
 }
 
 #[derive(Parser)]
@@ -170,6 +171,23 @@ enum Command {
         out: Option<PathBuf>,
         #[command(flatten)]
         gait: GaitArgs,
+    },
+    /// Replay the plan's boxes in MuJoCo under the plan's contact forces and
+    /// judge them (README "Physics replay"): write simulation.json, print one
+    /// line per box; exit 0 when every box passes, 1 when one fails.
+    Simulate {
+        /// plan.json to simulate.
+        plan: PathBuf,
+        /// Python interpreter with the pinned `mujoco` (default:
+        /// $LIMMS_PYTHON, else python3).
+        #[arg(long)]
+        python: Option<PathBuf>,
+        /// Seconds to simulate after the last knot (> 0, ≤ 60).
+        #[arg(long, default_value_t = limms::simulate::DEFAULT_SETTLE, allow_negative_numbers = true)]
+        settle: f64,
+        /// Report file (default: simulation.json beside the plan).
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
     /// Re-verify a plan; exits 0 only if every constraint family holds.
     Check {
@@ -365,6 +383,7 @@ fn code_of(e: &Error) -> u8 {
         Error::Solver { .. } => exit::SOLVER_FAILURE,
         Error::Stopped { .. } => exit::INTERRUPTED,
         Error::Io { .. } | Error::Render { .. } => exit::IO,
+        Error::PhysicsUnavailable { .. } | Error::Physics { .. } => exit::PHYSICS,
     }
 }
 
@@ -436,6 +455,12 @@ fn main() -> ExitCode {
             ..
         } => run_bench(&scenarios, repeat, compare, &settings, json.as_deref()),
         Command::Render { plan, out } => run_render(&plan, out),
+        Command::Simulate {
+            plan,
+            python,
+            settle,
+            out,
+        } => run_simulate(&plan, python, settle, out),
         Command::Export {
             plan,
             rate,
@@ -954,7 +979,14 @@ fn run_render(path: &Path, out: Option<PathBuf>) -> ExitCode {
         Ok(g) => g,
         Err(e) => return fail(e),
     };
-    match limms::output::write_renderings_with_gait(&dir, &p, gait.as_ref()) {
+    let simulation = match limms::output::simulation::simulation_beside(path)
+        .map(|s| limms::output::simulation::read_simulation(&s))
+        .transpose()
+    {
+        Ok(s) => s,
+        Err(e) => return fail(e),
+    };
+    match limms::output::write_renderings_with(&dir, &p, gait.as_ref(), simulation.as_ref()) {
         Ok(files) => {
             for f in files {
                 println!("wrote {}", f.display());
@@ -1013,5 +1045,66 @@ fn run_export(
             ExitCode::SUCCESS
         }
         Err(e) => fail(e),
+    }
+}
+
+fn run_simulate(
+    path: &Path,
+    python: Option<PathBuf>,
+    settle: f64,
+    out: Option<PathBuf>,
+) -> ExitCode {
+    use limms::simulate::{default_python, simulate, valid_settle, SimulateSettings, SETTLE_RANGE};
+    if !valid_settle(settle) {
+        return fail(Error::invalid(
+            "command line",
+            "--settle",
+            settle,
+            SETTLE_RANGE,
+        ));
+    }
+    let p = match read_well_formed(path) {
+        Ok(p) => p,
+        Err(e) => return fail(e),
+    };
+    let settings = SimulateSettings {
+        python: python.unwrap_or_else(default_python),
+        settle,
+    };
+    let report = match simulate(&p, &settings) {
+        Ok(r) => r,
+        Err(e) => return fail(e),
+    };
+    let out =
+        out.unwrap_or_else(|| plan_dir(path).join(limms::output::simulation::SIMULATION_FILE));
+    if let Err(e) = limms::output::simulation::write_simulation(&out, &report) {
+        return fail(e);
+    }
+    println!(
+        "MuJoCo {}: step {} s, settle {} s after the last knot",
+        report.engine.mujoco_version, report.engine.timestep, report.settle
+    );
+    for b in &report.boxes {
+        let [x, y, z] = b.final_position;
+        println!(
+            "box {}: worst deviation {:.4} m (knot {}), final speed {:.3} m/s, final position ({x:.3}, {y:.3}, {z:.3}), inside goal {}, {}",
+            b.name,
+            b.worst_deviation,
+            b.worst_knot,
+            b.final_speed,
+            if b.inside_goal { "yes" } else { "no" },
+            if b.passed { "PASS" } else { "FAIL" }
+        );
+        for f in &b.failures {
+            println!("  {f}");
+        }
+    }
+    println!("wrote {}", out.display());
+    if report.passed {
+        println!("physics agrees with the plan");
+        ExitCode::SUCCESS
+    } else {
+        println!("physics does NOT agree with the plan");
+        ExitCode::from(exit::CHECK_FAILED)
     }
 }

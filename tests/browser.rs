@@ -188,6 +188,7 @@ fn viewer_holds_the_plan_and_the_slider_moves_the_units() {
     assert_eq!(counts["goals"], s.boxes.len() as u64, "{counts}");
     assert_eq!(counts["wall_anchors"], s.anchors.len() as u64, "{counts}");
     assert_eq!(counts["steps"], p.steps.len() as u64, "{counts}");
+    assert_eq!(counts["sim_boxes"], 0, "no simulation.json: {counts}");
     assert!((state["duration"].as_f64().unwrap() - end).abs() < 1e-9);
 
     let samples = state["samples"].as_array().expect("samples");
@@ -245,6 +246,73 @@ fn viewer_screenshot_is_not_blank() {
 /// The real quadruped-walk plan (`tests/fixtures/quadruped-walk.plan.json`)
 /// refined into a crawl: the viewer plays the gait's sub-steps, not the
 /// knots, inside the quadruped segment.
+/// With a physics report (here a made-up one: every simulated centre 0.1 m
+/// beside the plan's), the page draws a ghost box per box at the simulated
+/// centre of the knot shown.
+#[test]
+fn viewer_draws_the_simulated_boxes() {
+    use limms::output::simulation::{BoxVerdict, Engine, SimSample, SimulationReport, THRESHOLDS};
+    let p = fixture();
+    let beside = |k: usize| {
+        let mut q = p.steps[k].boxes[0].position;
+        q[0] += 0.1;
+        q
+    };
+    let sample = |k: usize| SimSample {
+        knot: Some(k),
+        time: p.steps[k].time,
+        position: beside(k),
+        velocity: [0.0; 3],
+        tilt: 0.0,
+    };
+    let last = p.steps.len() - 1;
+    let report = SimulationReport {
+        engine: Engine {
+            mujoco_version: "test".into(),
+            timestep: 1e-3,
+            solref: vec![],
+            solimp: vec![],
+            cone: "elliptic".into(),
+        },
+        settle: 1.0,
+        thresholds: THRESHOLDS,
+        passed: false,
+        boxes: vec![BoxVerdict {
+            name: p.scenario.boxes[0].name.clone(),
+            goal_mode: p.scenario.boxes[0].goal.mode,
+            worst_deviation: 0.1,
+            worst_knot: 0,
+            end_deviation: 0.1,
+            final_position: beside(last),
+            final_speed: 0.0,
+            max_tilt: 0.0,
+            goal_excess: 0.0,
+            inside_goal: true,
+            passed: false,
+            failures: vec![],
+            samples: (0..p.steps.len()).map(sample).collect(),
+            end: sample(last),
+        }],
+    };
+    let dir = temp_dir("browser-simulation");
+    limms::output::write_renderings_with(&dir, &p, None, Some(&report)).unwrap();
+    let url = format!(
+        "file://{}#selftest={}",
+        dir.join("viewer.html").display(),
+        p.steps[4].time
+    );
+    let dom = run_chromium(&url, "--dump-dom", &dir.join("profile"));
+    let state = selftest_state(&dom);
+    assert_eq!(state["ok"], true, "{state}");
+    assert_eq!(state["counts"]["sim_boxes"], 1, "{state}");
+    let ghost: Vec<f64> = serde_json::from_value(state["samples"][0]["sim_boxes"][0].clone())
+        .expect("a simulated box position");
+    for k in 0..3 {
+        assert!((ghost[k] - beside(4)[k]).abs() < 1e-9, "{ghost:?}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn viewer_plays_the_refined_gait() {
     let path =

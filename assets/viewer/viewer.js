@@ -140,6 +140,22 @@ const boxes = sc.boxes.map((b) => {
   scene.add(tag(mesh, 'box'));
   return mesh;
 });
+// The boxes as MuJoCo simulated them (`limms simulate`: simulation.json
+// beside the plan), when the page was rendered with one: a translucent
+// ghost per box at its simulated centre, linear between the knot samples.
+const simulation = data.simulation || null;
+const SIM_COLOR = 0x3b6fd8;
+const simBoxes = simulation ? simulation.boxes.map((r, i) => {
+  const b = sc.boxes[i];
+  const geo = new THREE.BoxGeometry(b.size[0], b.size[1], b.size[2]);
+  const mesh = new THREE.Mesh(geo, new THREE.MeshStandardMaterial({
+    color: SIM_COLOR, transparent: true, opacity: 0.35, depthWrite: false,
+  }));
+  mesh.add(new THREE.LineSegments(new THREE.EdgesGeometry(geo),
+    new THREE.LineBasicMaterial({ color: SIM_COLOR, transparent: true, opacity: 0.8 })));
+  scene.add(tag(mesh, 'sim_box'));
+  return mesh;
+}) : [];
 
 // ---------------------------------------------------------------- units
 const Y = new THREE.Vector3(0, 1, 0);
@@ -378,6 +394,10 @@ function update(t) {
   });
   const boxPos = sc.boxes.map((b, i) => (g && g.seg.box === i ? lerp(g.a.body, g.b.body, g.s) : boxAt(i, k, s)));
   boxes.forEach((m, i) => m.position.copy(v3(boxPos[i])));
+  simBoxes.forEach((m, i) => {
+    const smp = simulation.boxes[i].samples;
+    m.position.copy(v3(lerp(smp[k].position, smp[next].position, s)));
+  });
   let n = 0;
   for (const c of steps[k].forces) {
     const mag = Math.hypot(...c.force);
@@ -433,6 +453,8 @@ function swatch(color, style) {
     [swatch(COLORS.air, 'border:1px dashed C'), 'air region'],
     [swatch(COLORS.goal, 'background:C;opacity:.4;border:1px solid C'), 'box goal region'],
     [swatch(COLORS.box, 'background:C'), 'box'],
+    ...(simulation ? [[swatch(SIM_COLOR, 'background:C;opacity:.4;border:1px solid C'),
+      `box simulated by MuJoCo (limms simulate: ${simulation.passed ? 'agrees' : 'DISAGREES'})`]] : []),
     [swatch(COLORS.anchor, 'background:C;border-radius:6px;width:12px'), 'wall anchor (arrow: normal)'],
     ...units.map((u, l) => [swatch(UNIT_COLORS[l % UNIT_COLORS.length], 'background:C;height:5px'), `unit ${l} links, joints`]),
     [swatch(COLORS.base, 'background:C;width:12px'), 'base latch (cube)'],
@@ -486,7 +508,7 @@ const api = {
   /** Objects in the scene, by kind (regions, boxes, units, anchors, goals). */
   counts: {
     units: kinds.unit || 0, boxes: kinds.box || 0, regions: kinds.region || 0,
-    goals: kinds.goal || 0, wall_anchors: kinds.wall_anchor || 0,
+    goals: kinds.goal || 0, sim_boxes: kinds.sim_box || 0, wall_anchors: kinds.wall_anchor || 0,
     ground_anchors: kinds.ground_anchor || 0, steps: steps.length,
     gait_substeps: gait ? gait.segments.reduce((n, seg) => n + seg.substeps.length, 0) : 0,
   },
@@ -502,6 +524,8 @@ const api = {
   /** Current (interpolated) frame positions [unit][frame 0..7][xyz], m. */
   jointPositions: () => units.map((u) => u.frames.map((p) => p.slice())),
   boxPositions: () => boxes.map((m) => [m.position.x, m.position.y, m.position.z]),
+  /** Current simulated box centres (simulation.json), [] without one. */
+  simBoxPositions: () => simBoxes.map((m) => [m.position.x, m.position.y, m.position.z]),
   visibleForces: () => arrows.filter((a) => a.visible).length,
   /** The gait sub-step shown: {substep, swing_unit, margin}, or null. */
   gaitState: () => {
@@ -511,7 +535,8 @@ const api = {
   play, pause,
   state: () => ({
     time: now, step: locate(now).k, label: modeLabel(locate(now).k),
-    units: api.jointPositions(), boxes: api.boxPositions(), forces: api.visibleForces(),
+    units: api.jointPositions(), boxes: api.boxPositions(), sim_boxes: api.simBoxPositions(),
+    forces: api.visibleForces(),
     gait: api.gaitState(),
   }),
   canvasStats,

@@ -98,6 +98,44 @@ pub fn check_plan(plan: &Plan, tolerance: f64) -> CheckReport {
     }
 }
 
+/// The net contact wrench on one box at one knot (see [`box_wrenches`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct BoxWrench {
+    /// Sum of the box's contact forces, N.
+    pub force: [f64; 3],
+    /// Their moment about the box centre, N·m: o × f + τ for an arm (o the
+    /// face-centre offset, τ its latch moment), (p_foot − p_B) × f for a
+    /// leg (the foot as in the `forces` family), nothing for a mount.
+    pub moment: [f64; 3],
+}
+
+/// The net contact wrench on every box at every knot, `[t][b]`, as the
+/// `moments` and `dynamics` families read it (zero where a box has no
+/// force entry; entries with out-of-range indices are skipped).
+pub fn box_wrenches(plan: &Plan) -> Vec<Vec<BoxWrench>> {
+    let ctx = Ctx::new(plan);
+    (0..plan.steps.len())
+        .map(|t| {
+            (0..plan.scenario.boxes.len())
+                .map(|b| {
+                    physics::box_wrench(&ctx, t, b)
+                        .map(|(force, moment)| BoxWrench { force, moment })
+                        .unwrap_or_default()
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The duration of every step t → t + 1, s, as the checker integrates it:
+/// the scenario's `dt`, else the plan's own (NaN when neither has one).
+pub fn step_durations(plan: &Plan) -> Vec<f64> {
+    let ctx = Ctx::new(plan);
+    (0..plan.steps.len().saturating_sub(1))
+        .map(|t| ctx.dt(t))
+        .collect()
+}
+
 /// `Ok` when a plan is well-formed enough to be rendered or exported (its
 /// `structure` family holds: counts, indices, finite numbers); otherwise a
 /// [`crate::Error::Plan`] naming `origin` and the problem.

@@ -139,41 +139,52 @@ pub(crate) fn forces(ctx: &Ctx, acc: &mut Acc) {
     }
 }
 
-pub(crate) fn moments(ctx: &Ctx, acc: &mut Acc) {
-    let s = ctx.s;
-    for (t, step) in ctx.steps().iter().enumerate() {
-        for (b, (bs, spec)) in step.boxes.iter().zip(&s.boxes).enumerate() {
-            let mut any = false;
-            let mut m: V3 = [0.0; 3];
-            for f in step
-                .forces
-                .iter()
-                .filter(|f| f.box_index == b && indices_ok(ctx, f))
-            {
-                any = true;
-                match f.kind {
-                    ContactKind::Arm => {
-                        let o = face_offset(spec.size, f.face);
-                        m = add(
-                            m,
-                            add(cross(o, f.force), f.latch_moment.unwrap_or([0.0; 3])),
-                        );
-                    }
-                    ContactKind::Mount => {}
-                    ContactKind::Leg => {
-                        let Some(e) = box_end(&step.units, f) else {
-                            continue;
-                        };
-                        let (fu, fe) = foot(&step.units, f.unit, e);
-                        let Some(fr) = ctx.frames(t, fu) else {
-                            continue;
-                        };
-                        let arm = sub(fr[fe.frame()].position, bs.position);
-                        m = add(m, cross(arm, f.force));
-                    }
-                }
+/// The net contact wrench on box `b` at knot `t`: the sum of its force
+/// entries and their moment about the box centre (an arm: o × f + τ, with o
+/// the face-centre offset; a leg: (p_foot − p_B) × f; a mount: nothing).
+/// `None` when the box has no force entry there.
+pub(crate) fn box_wrench(ctx: &Ctx, t: usize, b: usize) -> Option<(V3, V3)> {
+    let step = ctx.steps().get(t)?;
+    let bs = step.boxes.get(b)?;
+    let spec = ctx.s.boxes.get(b)?;
+    let mut any = false;
+    let (mut total, mut m): (V3, V3) = ([0.0; 3], [0.0; 3]);
+    for f in step
+        .forces
+        .iter()
+        .filter(|f| f.box_index == b && indices_ok(ctx, f))
+    {
+        any = true;
+        total = add(total, f.force);
+        match f.kind {
+            ContactKind::Arm => {
+                let o = face_offset(spec.size, f.face);
+                m = add(
+                    m,
+                    add(cross(o, f.force), f.latch_moment.unwrap_or([0.0; 3])),
+                );
             }
-            if any {
+            ContactKind::Mount => {}
+            ContactKind::Leg => {
+                let Some(e) = box_end(&step.units, f) else {
+                    continue;
+                };
+                let (fu, fe) = foot(&step.units, f.unit, e);
+                let Some(fr) = ctx.frames(t, fu) else {
+                    continue;
+                };
+                let arm = sub(fr[fe.frame()].position, bs.position);
+                m = add(m, cross(arm, f.force));
+            }
+        }
+    }
+    any.then_some((total, m))
+}
+
+pub(crate) fn moments(ctx: &Ctx, acc: &mut Acc) {
+    for t in 0..ctx.steps().len() {
+        for b in 0..ctx.s.boxes.len() {
+            if let Some((_, m)) = box_wrench(ctx, t, b) {
                 let n = norm(m);
                 acc.add(n, || {
                     format!("knot {t}, box {b}: net moment {} N·m (must be 0)", gv(m))

@@ -3,6 +3,7 @@
 
 pub mod plan;
 pub mod plots;
+pub mod simulation;
 pub mod table;
 pub mod viewer;
 
@@ -75,11 +76,25 @@ pub fn write_renderings_with_gait(
     plan: &plan::Plan,
     gait: Option<&crate::gait::Gait>,
 ) -> Result<Vec<PathBuf>> {
+    write_renderings_with(dir, plan, gait, None)
+}
+
+/// [`write_renderings_with_gait`] with the physics judge's report, whose
+/// simulated boxes the viewer draws (`viewer::viewer_html_with`).
+pub fn write_renderings_with(
+    dir: &Path,
+    plan: &plan::Plan,
+    gait: Option<&crate::gait::Gait>,
+    simulation: Option<&simulation::SimulationReport>,
+) -> Result<Vec<PathBuf>> {
     let html = dir.join("viewer.html");
     let conv_png = dir.join("convergence.png");
     let conv_svg = dir.join("convergence.svg");
     let forces = dir.join("forces.png");
-    write_atomic(&html, viewer::viewer_html_with_gait(plan, gait)?.as_bytes())?;
+    write_atomic(
+        &html,
+        viewer::viewer_html_with(plan, gait, simulation)?.as_bytes(),
+    )?;
     write_atomic(&conv_png, &plots::convergence_png(plan, &conv_png)?)?;
     write_atomic(
         &conv_svg,

@@ -6,6 +6,7 @@
 use serde::Serialize;
 
 use super::plan::Plan;
+use super::simulation::SimulationReport;
 use crate::gait::Gait;
 use crate::model::Polytope;
 use crate::scenario::Shape;
@@ -27,6 +28,10 @@ struct ViewerData<'a> {
     /// The refined gait, when there is one (`gait.json`).
     #[serde(skip_serializing_if = "Option::is_none")]
     gait: Option<&'a Gait>,
+    /// The physics judge's report, when there is one (`simulation.json`):
+    /// the page draws the simulated boxes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    simulation: Option<&'a SimulationReport>,
     /// Facet polygons of `plan.scenario.regions[i]`.
     regions: Vec<Vec<Vec<[f64; 3]>>>,
     /// Facet polygons of `plan.scenario.boxes[i].goal`.
@@ -58,6 +63,18 @@ pub fn viewer_html(plan: &Plan) -> Result<String> {
 /// given: within each refined segment the box and the legs follow the
 /// gait's sub-steps.
 pub fn viewer_html_with_gait(plan: &Plan, gait: Option<&Gait>) -> Result<String> {
+    viewer_html_with(plan, gait, None)
+}
+
+/// [`viewer_html_with_gait`] that also draws the boxes as the physics
+/// judge simulated them (`limms simulate`), if given: a translucent ghost
+/// box at each box's simulated centre. A report whose boxes or knots do
+/// not match the plan's (a stale `simulation.json`) is not drawn.
+pub fn viewer_html_with(
+    plan: &Plan,
+    gait: Option<&Gait>,
+    simulation: Option<&SimulationReport>,
+) -> Result<String> {
     let s = &plan.scenario;
     let regions = s
         .regions
@@ -71,9 +88,14 @@ pub fn viewer_html_with_gait(plan: &Plan, gait: Option<&Gait>) -> Result<String>
         .enumerate()
         .map(|(i, b)| polygons(&b.goal.shape, &format!("scenario.boxes[{i}].goal")))
         .collect::<Result<Vec<_>>>()?;
+    let simulation = simulation.filter(|r| {
+        r.boxes.len() == s.boxes.len()
+            && r.boxes.iter().all(|b| b.samples.len() == plan.steps.len())
+    });
     let data = ViewerData {
         plan,
         gait,
+        simulation,
         regions,
         goals,
     };

@@ -24,6 +24,7 @@ mod paper_scenarios;
 mod polish;
 mod precheck;
 mod scenario_input;
+mod simulate;
 mod solver_faults;
 mod steering;
 mod throwing;

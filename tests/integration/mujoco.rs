@@ -1,6 +1,7 @@
 //! The MuJoCo replay check of `limms export --mjcf` (README "URDF and
 //! MuJoCo"): tests/mujoco/replay.py, run in a venv with the pinned Python
-//! `mujoco` (tests/mujoco/requirements.txt) that this test makes under
+//! `mujoco` (assets/mujoco/requirements.txt, the pin `limms simulate`
+//! names too) that this test makes under
 //! `target/tmp/mujoco-venv` on first use (python3 with venv and PyPI
 //! needed; `.ci/run` installs python3-venv). The test fails, never skips,
 //! when the venv cannot be made. Runs on the committed fixture plan.
@@ -11,7 +12,7 @@ use std::sync::OnceLock;
 
 use crate::common::{fixture, limms, temp_dir, FIXTURE};
 
-const REQUIREMENTS: &str = include_str!("../mujoco/requirements.txt");
+use limms::simulate::REQUIREMENTS;
 
 fn script() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/mujoco/replay.py")
@@ -31,8 +32,9 @@ fn run(cmd: &mut Command, what: &str) {
 }
 
 /// The venv's python, made once per requirements (a stamp file records
-/// what it was made from).
-fn python() -> &'static Path {
+/// what it was made from). Shared by the physics judge tests
+/// (`simulate.rs`).
+pub(crate) fn python() -> &'static Path {
     static PYTHON: OnceLock<PathBuf> = OnceLock::new();
     PYTHON.get_or_init(|| {
         let venv = Path::new(env!("CARGO_TARGET_TMPDIR")).join("mujoco-venv");
@@ -48,7 +50,7 @@ fn python() -> &'static Path {
             "making the MuJoCo venv (needs python3 and python3-venv)",
         );
         let requirements =
-            Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/mujoco/requirements.txt");
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/mujoco/requirements.txt");
         run(
             Command::new(&python)
                 .args([

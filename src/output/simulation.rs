@@ -1,0 +1,144 @@
+//! `simulation.json`: the physics judge's report on a plan (`limms
+//! simulate`, [`crate::simulate`]; format in docs/outputs.md). The types
+//! live here, beside plan.json's, so the viewer can read the report that
+//! lies beside a plan.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::scenario::GoalMode;
+use crate::{Error, Result};
+
+/// File name of the report beside its plan.
+pub const SIMULATION_FILE: &str = "simulation.json";
+
+/// The judge's thresholds (fixed; recorded in every report).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Thresholds {
+    /// Largest distance between the simulated and the planned box centre
+    /// at any knot (and, for goal mode `any`, at the end), m.
+    pub deviation: f64,
+    /// A box whose goal mode is `stable` must end slower than this, m/s.
+    pub rest_speed: f64,
+    /// How far a corner of a box may end outside its goal region, m.
+    pub goal_slack: f64,
+}
+
+/// The judge's thresholds: 2 cm, 0.05 m/s, 1 cm.
+pub const THRESHOLDS: Thresholds = Thresholds {
+    deviation: 0.02,
+    rest_speed: 0.05,
+    goal_slack: 0.01,
+};
+
+/// The simulated state of one box at one instant.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimSample {
+    /// The knot whose time this is (absent for the end state).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub knot: Option<usize>,
+    /// Simulation time, s (the plan's clock).
+    pub time: f64,
+    /// Centre, m.
+    pub position: [f64; 3],
+    /// Linear velocity, m/s.
+    pub velocity: [f64; 3],
+    /// Angle between the box's z axis and the world's, rad (the plan's
+    /// boxes do not rotate).
+    pub tilt: f64,
+}
+
+/// The verdict on one box.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BoxVerdict {
+    /// Box name.
+    pub name: String,
+    /// Its goal mode (`scenario.boxes[i].goal.mode`).
+    pub goal_mode: GoalMode,
+    /// Largest distance between simulated and planned centre over the knots, m.
+    pub worst_deviation: f64,
+    /// The knot of `worst_deviation`.
+    pub worst_knot: usize,
+    /// Distance of the end state from the last knot's planned centre, m.
+    pub end_deviation: f64,
+    /// Centre at the end (after the settle time), m.
+    pub final_position: [f64; 3],
+    /// Speed at the end, m/s.
+    pub final_speed: f64,
+    /// Largest tilt over the knots and the end, rad.
+    pub max_tilt: f64,
+    /// How far the box's worst corner lies outside its goal region at the
+    /// end, m (≤ 0 inside).
+    pub goal_excess: f64,
+    /// `goal_excess` ≤ the goal slack.
+    pub inside_goal: bool,
+    /// The box passes (see [`crate::simulate`]).
+    pub passed: bool,
+    /// Why it fails (empty when it passes).
+    pub failures: Vec<String>,
+    /// The simulated state at every knot time.
+    pub samples: Vec<SimSample>,
+    /// The simulated state at the end.
+    pub end: SimSample,
+}
+
+/// The engine and the contact model the report was measured with.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Engine {
+    /// `mujoco.__version__`.
+    pub mujoco_version: String,
+    /// Simulation time step, s.
+    pub timestep: f64,
+    /// Contact `solref` (time constant s, damping ratio).
+    pub solref: Vec<f64>,
+    /// Contact `solimp`.
+    pub solimp: Vec<f64>,
+    /// Friction cone (`elliptic`).
+    pub cone: String,
+}
+
+/// `simulation.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationReport {
+    /// The engine and contact model.
+    pub engine: Engine,
+    /// Seconds simulated after the last knot.
+    pub settle: f64,
+    /// The thresholds of the verdict.
+    pub thresholds: Thresholds,
+    /// Every box passes.
+    pub passed: bool,
+    /// One per box, in scenario order.
+    pub boxes: Vec<BoxVerdict>,
+}
+
+/// `simulation.json` in the plan's directory, if there is one.
+pub fn simulation_beside(plan_path: &Path) -> Option<PathBuf> {
+    let dir = plan_path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let path = dir.join(SIMULATION_FILE);
+    path.is_file().then_some(path)
+}
+
+/// Writes a report as pretty JSON, atomically.
+pub fn write_simulation(path: &Path, report: &SimulationReport) -> Result<()> {
+    let text = serde_json::to_string_pretty(report).map_err(|e| Error::Plan(e.to_string()))?;
+    super::write_atomic(path, text.as_bytes())
+}
+
+/// Reads a `simulation.json`.
+pub fn read_simulation(path: &Path) -> Result<SimulationReport> {
+    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    serde_json::from_str(&text).map_err(|e| Error::Plan(format!("{}: {e}", path.display())))
+}

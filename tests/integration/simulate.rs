@@ -1,0 +1,194 @@
+//! The physics judge, `limms simulate` (README "Physics replay"), on the
+//! committed fixture plans, in the MuJoCo venv of `mujoco.rs` (made on
+//! first use; the tests fail, never skip, when it cannot be made).
+//!
+//! The figures asserted are what physics says of the fixtures today: most
+//! of them fail the judge, and the tests assert that it catches that (and
+//! one synthetic plan that physics agrees with passes).
+
+use std::path::{Path, PathBuf};
+
+use limms::output::plan::Plan;
+use limms::output::simulation::{read_simulation, BoxVerdict, SimulationReport};
+
+use crate::common::{assert_no_temp_files, limms, temp_dir};
+use crate::mujoco::python;
+
+fn fixture_path(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/fixtures/{name}.plan.json"))
+}
+
+/// Copies the fixture into a fresh directory and runs `limms simulate` on
+/// it: (exit code, stdout, stderr, the report beside the plan).
+fn simulate_fixture(name: &str) -> (i32, String, String, SimulationReport) {
+    let dir = temp_dir(&format!("simulate-{name}"));
+    let plan = dir.join("plan.json");
+    std::fs::copy(fixture_path(name), &plan).unwrap();
+    run(&plan)
+}
+
+fn run(plan: &Path) -> (i32, String, String, SimulationReport) {
+    let (code, out, err) = limms(&[
+        "simulate",
+        plan.to_str().unwrap(),
+        "--python",
+        python().to_str().unwrap(),
+    ]);
+    println!("{out}{err}");
+    assert!(code == 0 || code == 1, "exit {code}:\n{out}{err}");
+    let dir = plan.parent().unwrap();
+    assert_no_temp_files(dir);
+    let report = read_simulation(&dir.join("simulation.json")).expect("simulation.json");
+    // One line per box, with its verdict.
+    for b in &report.boxes {
+        assert!(
+            out.contains(&format!("box {}: worst deviation", b.name)),
+            "{out}"
+        );
+    }
+    assert_eq!(code == 0, report.passed, "{out}");
+    (code, out, err, report)
+}
+
+fn only_box(report: &SimulationReport) -> &BoxVerdict {
+    assert_eq!(report.boxes.len(), 1);
+    &report.boxes[0]
+}
+
+#[test]
+fn throwing_box_slides_off_the_shelf() {
+    let (code, out, _, report) = simulate_fixture("throwing");
+    assert_eq!(code, 1, "{out}");
+    assert_eq!(report.engine.mujoco_version, "3.3.7");
+    let b = only_box(&report);
+    assert!(!b.passed && !b.inside_goal, "{b:?}");
+    // The shelf (goal) ends at x = 2.6 m; the box lands at 7.8 m/s sideways.
+    assert!(b.final_position[0] > 5.0, "{:?}", b.final_position);
+    assert_eq!(b.samples.len(), 14);
+    assert!(out.contains("FAIL"), "{out}");
+}
+
+/// The render beside a simulation.json embeds the simulated boxes.
+#[test]
+fn render_embeds_the_simulation() {
+    let dir = temp_dir("simulate-render");
+    let plan = dir.join("plan.json");
+    std::fs::copy(fixture_path("wide-truck"), &plan).unwrap();
+    let _ = run(&plan);
+    let (code, out, err) = limms(&["render", plan.to_str().unwrap()]);
+    assert_eq!(code, 0, "{out}{err}");
+    let html = std::fs::read_to_string(dir.join("viewer.html")).unwrap();
+    assert!(
+        html.contains("\"simulation\":{\"engine\""),
+        "no simulation data"
+    );
+}
+
+#[test]
+fn heavy_box_slides_out_of_its_goal() {
+    let (code, _, _, report) = simulate_fixture("heavy-box");
+    assert_eq!(code, 1);
+    let b = only_box(&report);
+    assert!(!b.passed && !b.inside_goal, "{b:?}");
+    assert!((0.02..0.08).contains(&b.goal_excess), "{}", b.goal_excess);
+}
+
+#[test]
+fn light_box_falls_back_from_the_ledge() {
+    let (code, _, _, report) = simulate_fixture("light-box");
+    assert_eq!(code, 1);
+    let b = only_box(&report);
+    assert!(!b.passed && !b.inside_goal, "{b:?}");
+    assert!(b.end_deviation > 0.5, "{}", b.end_deviation);
+}
+
+#[test]
+fn quadruped_walk_ends_off_the_plan() {
+    let (_, _, _, report) = simulate_fixture("quadruped-walk");
+    let b = only_box(&report);
+    assert!((0.03..0.05).contains(&b.end_deviation), "{b:?}");
+}
+
+#[test]
+fn wide_truck_and_truck_jump() {
+    for name in ["wide-truck", "truck-jump"] {
+        let (_, _, _, report) = simulate_fixture(name);
+        let b = only_box(&report);
+        assert!(b.worst_deviation.is_finite(), "{name}: {b:?}");
+    }
+}
+
+/// A plan physics agrees with: heavy-box's box sitting at its start for
+/// every knot with no forces, its goal around it.
+#[test]
+fn a_box_at_rest_passes() {
+    let mut plan: Plan = limms::output::read_plan(&fixture_path("heavy-box")).unwrap();
+    let start = plan.scenario.boxes[0].start;
+    let half = plan.scenario.boxes[0].size.map(|s| s / 2.0 + 0.05);
+    plan.scenario.boxes[0].goal.shape.min = Some([0, 1, 2].map(|k| start[k] - half[k]));
+    plan.scenario.boxes[0].goal.shape.max = Some([0, 1, 2].map(|k| start[k] + half[k]));
+    for step in &mut plan.steps {
+        step.boxes[0].position = start;
+        step.boxes[0].velocity = [0.0; 3];
+        step.boxes[0].mode = limms::formulation::BoxMode::Stable;
+        step.forces.clear();
+    }
+    let dir = temp_dir("simulate-rest");
+    let path = dir.join("plan.json");
+    limms::output::write_plan(&path, &plan).unwrap();
+    let (code, out, _, report) = run(&path);
+    assert_eq!(code, 0, "{out}");
+    let b = only_box(&report);
+    assert!(b.passed && b.inside_goal, "{b:?}");
+    assert!(b.worst_deviation < 2e-3, "{}", b.worst_deviation);
+    assert!(b.final_speed < 1e-3, "{}", b.final_speed);
+    // The library call says the same.
+    let settings = limms::simulate::SimulateSettings {
+        python: python().to_path_buf(),
+        settle: 0.5,
+    };
+    let r = limms::simulate::simulate(&plan, &settings).unwrap();
+    assert!(r.passed && r.settle == 0.5, "{r:?}");
+}
+
+#[test]
+fn missing_python_is_a_clear_error() {
+    let dir = temp_dir("simulate-nopython");
+    let plan = dir.join("plan.json");
+    std::fs::copy(fixture_path("throwing"), &plan).unwrap();
+    let (code, out, err) = limms(&[
+        "simulate",
+        plan.to_str().unwrap(),
+        "--python",
+        "/nonexistent/python",
+    ]);
+    assert_eq!(code, 7, "{out}{err}");
+    for part in [
+        "/nonexistent/python",
+        "python3 -m venv .venv && .venv/bin/pip install mujoco==3.3.7",
+        "--python .venv/bin/python",
+        "LIMMS_PYTHON",
+    ] {
+        assert!(err.contains(part), "{part}: {err}");
+    }
+    assert!(!dir.join("simulation.json").exists());
+    let settings = limms::simulate::SimulateSettings {
+        python: "/nonexistent/python".into(),
+        settle: 1.0,
+    };
+    let plan = limms::output::read_plan(&plan).unwrap();
+    assert!(matches!(
+        limms::simulate::simulate(&plan, &settings),
+        Err(limms::Error::PhysicsUnavailable { .. })
+    ));
+}
+
+#[test]
+fn bad_settle_is_an_input_error() {
+    let plan = fixture_path("throwing");
+    for bad in ["-1", "0", "NaN", "61"] {
+        let (code, out, err) = limms(&["simulate", plan.to_str().unwrap(), "--settle", bad]);
+        assert_eq!(code, 2, "{bad}: {out}{err}");
+        assert!(err.contains("--settle") && err.contains("≤ 60"), "{err}");
+    }
+}
