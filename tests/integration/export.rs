@@ -385,7 +385,7 @@ fn export_rejects_bad_input() {
 /// The committed quadruped-walk plan (no box is ever free).
 const WALK_FIXTURE: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/tests/fixtures/quadruped-walk.plan.json"
+    "/tests/fixtures/quadruped-walk-idealised.plan.json"
 );
 
 fn read_json(path: &Path) -> serde_json::Value {

@@ -253,13 +253,13 @@ fn a_plan_without_a_quadruped_segment_is_a_clear_error() {
 }
 
 /// The real coarse plan of `limms plan quadruped-walk`
-/// (`tests/fixtures/quadruped-walk.plan.json`: four legs at knots 4–8, two
+/// (`tests/fixtures/quadruped-walk-idealised.plan.json`: four legs at knots 4–8, two
 /// of them latched by their base end) refines into a crawl that passes the
 /// gait check.
 #[test]
 fn the_real_quadruped_walk_plan_refines_into_a_checked_crawl() {
-    let path =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/quadruped-walk.plan.json");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/quadruped-walk-idealised.plan.json");
     let plan = limms::output::read_plan(&path).expect("the fixture reads");
     let gait = refine_gait(&plan, &GaitSettings::default()).expect("the plan refines");
     assert_eq!(gait.segments.len(), 1);

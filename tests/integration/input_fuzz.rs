@@ -434,7 +434,7 @@ fn apply_plan(v: &mut Value, e: &PlanEdit, all: &[String], numeric: &[String]) {
 /// A plan of the built-in `throwing` scenario (minified), written by
 /// `limms plan throwing --time-limit 10`; it passes the checker (max
 /// violation 1e-10), so each mutation starts from a real, feasible plan.
-const PLAN: &str = include_str!("../fixtures/throwing-plan.json");
+const PLAN: &str = include_str!("../fixtures/throwing.plan.json");
 
 /// A plan text: 1–3 value edits, or a text edit (truncation, inserted bytes,
 /// a number turned into NaN) of the pretty-printed plan.
@@ -494,7 +494,7 @@ fn plan_outcome(text: &str) -> Result<Option<bool>, TestCaseError> {
 /// The fixture reads, and the checker reproduces the verdict recorded in it.
 #[test]
 fn the_fixture_plan_reads_and_checks_as_recorded() {
-    let plan = plan_from_json(PLAN, "throwing-plan.json").expect("fixture plan reads");
+    let plan = plan_from_json(PLAN, "throwing.plan.json").expect("fixture plan reads");
     plan.scenario
         .validate("plan.scenario")
         .expect("embedded scenario");

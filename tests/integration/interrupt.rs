@@ -9,14 +9,17 @@ use std::time::{Duration, Instant};
 use crate::common::{assert_no_temp_files, temp_dir};
 
 /// tests/fixtures/scenario-logic.toml with its goal required and raised
-/// (box centre z in [0.75, 1.05]: the box must be lifted), written to
-/// `dir`: its first ADMM iterate does not pass the checker (its polish
-/// leaves 4.6e-2 in the limms configuration, 1.9e-2 in the paper's), and
-/// an iteration takes a few seconds.
+/// (box centre z in [0.9, 1.05]: the box must be lifted) and one knot more
+/// (T = 4: a plan ends at rest, so a box still at rest at knot 1 cannot
+/// rise in a last step that ends with v = 0), written to `dir`: its first
+/// ADMM iterate does not pass the checker (polish leaves knot 1 infeasible
+/// and its coupled tail stops at 2.1e-4), and an iteration takes a few
+/// seconds.
 fn lift_variant(dir: &std::path::Path) -> std::path::PathBuf {
     let text = include_str!("../fixtures/scenario-logic.toml")
+        .replace("horizon = 3", "horizon = 4")
         .replace("required = false", "required = true")
-        .replace("min = [0.4, -0.3, 0.0]", "min = [0.4, -0.3, 0.6]")
+        .replace("min = [0.4, -0.3, 0.0]", "min = [0.4, -0.3, 0.75]")
         .replace("max = [1.0, 0.3, 0.6]", "max = [1.0, 0.3, 1.2]");
     std::fs::create_dir_all(dir).unwrap();
     let path = dir.join("lift.toml");
@@ -27,8 +30,9 @@ fn lift_variant(dir: &std::path::Path) -> std::path::PathBuf {
 #[test]
 fn sigint_writes_the_best_plan_so_far_and_exits_5() {
     let dir = temp_dir("sigint");
+    let scenario = lift_variant(&dir.join("input"));
     let mut child = Command::new(env!("CARGO_BIN_EXE_limms"))
-        .args(["plan", "throwing", "--json-log", "--out"])
+        .args(["plan", scenario.to_str().unwrap(), "--json-log", "--out"])
         .arg(&dir)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -72,7 +76,7 @@ fn sigint_writes_the_best_plan_so_far_and_exits_5() {
     let text = std::fs::read_to_string(dir.join("plan.json")).expect("plan.json written");
     let plan: serde_json::Value = serde_json::from_str(&text).expect("plan.json is whole");
     assert_eq!(plan["complete"], serde_json::Value::Bool(false));
-    assert!(plan["steps"].as_array().is_some_and(|s| s.len() == 14));
+    assert!(plan["steps"].as_array().is_some_and(|s| s.len() == 4));
     // No temporary file is left behind.
     assert_no_temp_files(&dir);
     eprintln!("stopped {waited:?} after SIGINT");
@@ -108,7 +112,7 @@ fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
     assert_eq!(plan["complete"], serde_json::Value::Bool(false));
     assert_eq!(plan["stopped_early"], "time_budget");
     assert_eq!(plan["admm"]["iterations"].as_array().map(Vec::len), Some(1));
-    assert!(plan["steps"].as_array().is_some_and(|s| s.len() == 3));
+    assert!(plan["steps"].as_array().is_some_and(|s| s.len() == 4));
     assert_no_temp_files(&out);
     let _ = std::fs::remove_dir_all(&dir);
 
