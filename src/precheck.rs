@@ -198,8 +198,11 @@ struct Reach {
     /// Sideways flight, m: launched at a speed ≤ a·t after t seconds of push
     /// at a horizontal acceleration ≤ a, it flies T − t more: ≤ a·T²/4.
     /// And it must land in the friction cone: its sideways speed, constant
-    /// in flight, is ≤ μ·(down speed at landing) ≤ μ·(a + g)·T, so it flies
-    /// ≤ μ·(a + g)·T² sideways; the smaller bound holds.
+    /// in flight, is ≤ μ·v_down. Falling h_d ≤ H (the vertical room of the
+    /// box centre) after rising h_u ≤ H, it flies t_u + t_d with
+    /// t = √(2h/g) and lands at v_down = g·t_d, so sideways ≤ μ·g·t_d·(t_u +
+    /// t_d) ≤ 4·μ·H (a downward launch gives ≤ 2·μ·H). The smaller bound
+    /// holds.
     flight_horizontal: f64,
     /// Climb of a flight, m: v_z²/2g with v_z ≤ (net upward acceleration)·T.
     flight_up: f64,
@@ -235,30 +238,40 @@ pub fn goal_reach(s: &Scenario, world: &World) -> Result<()> {
     let units = s.units.count;
     let chain = chain_length(&s.robot);
     let held = units as f64 * chain + diagonals;
+    // What can hold a box: wall and ground anchors (the root of every arm
+    // chain) and, with at least four units (a quadruped body's legs stand on
+    // floors), every floor and the start region.
     let mut supports: Vec<(String, Aabb)> = s
         .anchors
         .iter()
         .map(|a| (format!("anchor `{}`", a.name), (a.position, a.position)))
         .collect();
-    for ((reg, p), floor) in s.regions.iter().zip(&world.regions).zip(&world.floors) {
-        if let (RegionKind::Ground, Some(z)) = (reg.kind, floor) {
-            let (lo, hi) = p.bounds();
-            supports.push((
-                format!("the floor of region `{}`", reg.name),
-                ([lo[0], lo[1], *z], [hi[0], hi[1], *z]),
-            ));
+    if units >= crate::model::BOX_FACES {
+        for ((reg, p), floor) in s.regions.iter().zip(&world.regions).zip(&world.floors) {
+            if let (RegionKind::Ground, Some(z)) = (reg.kind, floor) {
+                let (lo, hi) = p.bounds();
+                supports.push((
+                    format!("the floor of region `{}`", reg.name),
+                    ([lo[0], lo[1], *z], [hi[0], hi[1], *z]),
+                ));
+            }
         }
+        supports.push(("the start region".into(), world.start_region.bounds()));
     }
-    supports.push(("the start region".into(), world.start_region.bounds()));
     for (i, b) in s.boxes.iter().enumerate() {
         if !b.goal.required {
             continue;
         }
         let goal = world.goals[i].bounds();
+        // A box that starts in its goal needs no holding.
+        if separation(&goal, &(b.start, b.start)) == (0.0, 0.0) {
+            continue;
+        }
+        let room = (world.bounds.1[2] - world.bounds.0[2] - b.size[2]).max(0.0);
         let side = push / b.mass;
         let lift = (push / b.mass - g).max(0.0);
         let pushed = side * total * total / 4.0;
-        let landed = s.limits.friction * (side + g) * total * total;
+        let landed = 4.0 * s.limits.friction * room;
         let reach = Reach {
             held,
             flight_horizontal: pushed.min(landed),
@@ -276,7 +289,7 @@ pub fn goal_reach(s: &Scenario, world: &World) -> Result<()> {
                 return Err(Error::Infeasible(Infeasibility {
                     family: "goal reach".into(),
                     detail: format!(
-                        "the goal of box `{}` lies {h:.3} m sideways and {up:.3} m above the nearest support ({name}), but {units} unit(s) of {chain:.3} m plus {diagonals:.3} m of box diagonals reach {:.3} m, and a throw adds at most {:.3} m sideways (the smaller of a·T²/4 = {pushed:.3} m, a = {push} N / {} kg, T = {total:.3} s, and, to land in the friction cone with sideways speed ≤ μ·(down speed), μ·(a + g)·T² = {landed:.3} m, μ = {}) and {:.3} m up (launch v_z ≤ {:.3} m/s after pushing against gravity, v_z²/2g)",
+                        "the goal of box `{}` lies {h:.3} m sideways and {up:.3} m above the nearest support ({name}), but {units} unit(s) of {chain:.3} m plus {diagonals:.3} m of box diagonals reach {:.3} m, and a throw adds at most {:.3} m sideways (the smaller of a·T²/4 = {pushed:.3} m, a = {push} N / {} kg, T = {total:.3} s, and, to land in the friction cone with sideways speed ≤ μ·(down speed), 4·μ·H = {landed:.3} m, μ = {}, H = {room:.3} m of vertical room) and {:.3} m up (launch v_z ≤ {:.3} m/s after pushing against gravity, v_z²/2g)",
                         b.name,
                         reach.held,
                         reach.flight_horizontal,

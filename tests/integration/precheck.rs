@@ -62,15 +62,17 @@ fn infeasible(s: &Scenario) -> (String, String) {
     }
 }
 
-/// Reach from the floor (x ≤ 3): 0.986 m chain + 0.520 m box diagonal =
-/// 1.506 m held; a flight adds a·T²/4 = (20 N / 0.5 kg) · 2² / 4 = 40 m.
+/// Reach from the wall anchor (x = 0; one unit makes no quadruped, so only
+/// an arm chain from an anchor can hold the box): 0.986 m chain + 0.520 m
+/// box diagonal = 1.506 m held; a flight adds a·T²/4 = (20 N / 0.5 kg) ·
+/// 2² / 4 = 40 m (its landing bound, 4·μ·H = 4 × 0.6 × 999.7 m, is larger).
 #[test]
 fn goal_beyond_every_support_and_throw_is_infeasible() {
     let far = scenario("min = [80.0, -0.3, 2.2]\nmax = [80.6, 0.3, 2.8]", "");
     let (family, detail) = infeasible(&far);
     assert_eq!(family, "goal reach");
-    assert!(detail.contains("77.000 m sideways"), "{detail}");
-    assert!(detail.contains("the floor of region `floor`"), "{detail}");
+    assert!(detail.contains("80.000 m sideways"), "{detail}");
+    assert!(detail.contains("anchor `w1`"), "{detail}");
     assert!(detail.contains("reach 1.506 m"), "{detail}");
     assert!(detail.contains("40.000 m sideways"), "{detail}");
     // Twin: 37 m beyond the floor's edge is within a throw.
@@ -98,6 +100,46 @@ fn an_anchor_near_the_goal_is_a_support() {
     let anchor = "[[anchors]]\nname = \"w\"\nposition = [0.0, 0.0, 400.0]\nnormal = [1.0, 0.0, 0.0]\nsurface = \"wall\"";
     let s = scenario("min = [1.0, -0.3, 400.0]\nmax = [1.6, 0.3, 400.6]", anchor);
     assert!(precheck(&s).is_ok());
+}
+
+/// An icy shelf: throwing with μ = 0.02. A thrown box keeps its sideways
+/// speed in flight and lands in the friction cone only with sideways speed
+/// ≤ μ·(down speed); with H = 2.2 m of vertical room for the box centre it
+/// flies at most 4·μ·H = 0.176 m sideways, short of the 2.0 − 1.506 m the
+/// goal lies beyond the arm's reach: no physically valid landing exists.
+/// The twin is the built-in throwing (μ = 0.6: 5.28 m).
+#[test]
+fn a_throw_onto_an_icy_shelf_cannot_land_and_is_infeasible() {
+    let b = builtin("throwing").unwrap();
+    let icy = b.toml.replace("friction = 0.6", "friction = 0.02");
+    assert_ne!(icy, b.toml);
+    let s = Scenario::from_toml(&icy, "icy-shelf").unwrap();
+    let (family, detail) = infeasible(&s);
+    assert_eq!(family, "goal reach");
+    for part in [
+        "2.000 m sideways",
+        "anchor `w1`",
+        "reach 1.506 m",
+        "a throw adds at most 0.176 m sideways",
+        "4·μ·H = 0.176 m, μ = 0.02, H = 2.200 m",
+    ] {
+        assert!(detail.contains(part), "{part}: {detail}");
+    }
+    // `limms plan` reports it with exit 3.
+    let dir = crate::common::temp_dir("icy-shelf");
+    let path = dir.join("icy.toml");
+    std::fs::write(&path, &icy).unwrap();
+    let (code, _, err) = crate::common::limms(&[
+        "plan",
+        path.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 3, "{err}");
+    assert!(
+        err.contains("infeasible (goal reach)") && err.contains("4·μ·H"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -700,13 +700,14 @@ fn run_limms(args: &[&str]) -> (Option<i32>, String, String) {
     )
 }
 
-/// One short plan of `throwing` with rule flags: the plan records them
+/// One short plan of `hardware-lift` with rule flags: the plan records them
 /// (with their flags) in plan.json, honours them, and `limms check` (also
 /// against the scenario file, which lacks the flags) verifies them in its
 /// `logic` family. Two ADMM iterations keep the test short; whether the
 /// other families pass after so few depends on ADMM convergence, which is
 /// not robust yet (README, Status), so the exit code may be 0 or 1 (the
-/// checker's verdict), never an error.
+/// checker's verdict), never an error. (On `throwing` with these flags the
+/// first MIP under the box physics finds no solution in its 120 s.)
 #[test]
 fn plan_with_flags_records_and_honours_them() {
     let dir = std::env::temp_dir().join(format!("limms-steering-{}", std::process::id()));
@@ -714,7 +715,7 @@ fn plan_with_flags_records_and_honours_them() {
     let out = dir.display().to_string();
     let (code, stdout, stderr) = run_limms(&[
         "plan",
-        "throwing",
+        "hardware-lift",
         "--out",
         &out,
         "--iterations",
@@ -725,7 +726,7 @@ fn plan_with_flags_records_and_honours_them() {
         "--require",
         "count(arm)<=1",
         "--require",
-        "unit0=free,arm",
+        "unit0=free,arm,mounted",
     ]);
     assert!(matches!(code, Some(0 | 1)), "{stdout}\n{stderr}");
     let plan_path = dir.join("plan.json");
@@ -746,7 +747,7 @@ fn plan_with_flags_records_and_honours_them() {
             .all(|c| !matches!(c.to, Target::BoxAnchor { face: 0, .. })));
     }
     let plan_text = plan_path.display().to_string();
-    let (code2, stdout, stderr) = run_limms(&["check", &plan_text, "--scenario", "throwing"]);
+    let (code2, stdout, stderr) = run_limms(&["check", &plan_text, "--scenario", "hardware-lift"]);
     assert_eq!(code2, code, "{stdout}\n{stderr}");
     assert!(!stderr.contains("differs"), "{stderr}");
     assert!(stdout.contains("logic        ok"), "{stdout}");

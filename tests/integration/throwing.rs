@@ -55,8 +55,9 @@ fn throwing_releases_the_box_in_flight_into_the_goal_beyond_reach() {
     .sqrt();
     assert!(d > reach + 0.3, "goal distance {d} vs reach {reach}");
     // The final approach is a throw: held (manipulated) at some knot, then in
-    // free flight — no connection, no force, with a release velocity — for at
-    // least one knot before the landing.
+    // free flight — no force, with a release velocity, and no connection but
+    // at the knot of the release, where the latch may still be closed
+    // carrying nothing — for at least one knot before the landing.
     // The landing: the first knot from which the box stays at rest.
     let mut landing = last;
     while landing > 0 && boxes[landing - 1].mode == BoxMode::Stable {
@@ -66,10 +67,15 @@ fn throwing_releases_the_box_in_flight_into_the_goal_beyond_reach() {
     let mut k = landing - 1;
     while boxes[k].mode == BoxMode::Free {
         assert!(p.steps[k].forces.is_empty());
-        assert!(p.steps[k].units.iter().all(|u| u
-            .connections
-            .iter()
-            .all(|c| !matches!(c.to, limms::formulation::Target::BoxAnchor { .. }))));
+        let release = k > 0 && boxes[k - 1].mode == BoxMode::Manipulated;
+        assert!(
+            release
+                || p.steps[k].units.iter().all(|u| u
+                    .connections
+                    .iter()
+                    .all(|c| !matches!(c.to, limms::formulation::Target::BoxAnchor { .. }))),
+            "knot {k}: latched to the box in flight"
+        );
         k -= 1;
     }
     assert!(k < landing - 1, "no free-flight knot before the landing");
