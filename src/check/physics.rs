@@ -80,7 +80,7 @@ pub(crate) fn forces(ctx: &Ctx, acc: &mut Acc) {
             });
             let carried = ctx
                 .box_state(t, f.box_index)
-                .is_some_and(|b| matches!(b.mode, BoxMode::Manipulated | BoxMode::QuadrupedBody));
+                .is_some_and(|b| b.mode.is_carried());
             acc.add(if carried { 0.0 } else { norm(f.force) }, || {
                 at(format!(
                     "f = {} N on a box that is not carried (stable or free boxes take no contact force)",
@@ -224,17 +224,21 @@ pub(crate) fn moments(ctx: &Ctx, acc: &mut Acc) {
     }
 }
 
+/// Σ f: the net contact force on box `b` at knot `t`.
+fn total_force(ctx: &Ctx, t: usize, b: usize) -> V3 {
+    ctx.steps()[t]
+        .forces
+        .iter()
+        .filter(|f| f.box_index == b)
+        .fold([0.0; 3], |acc, f| add(acc, f.force))
+}
+
 /// v⁻[t+1] = v[t] + a[t]·Δt: the velocity box `b` (state `now` at knot `t`)
 /// arrives with at knot t + 1, from its contact forces and, unless it rests,
 /// gravity.
 fn arrival_velocity(ctx: &Ctx, t: usize, b: usize, now: &BoxState) -> [f64; 3] {
     let spec = &ctx.s.boxes[b];
-    let total = ctx.steps()[t]
-        .forces
-        .iter()
-        .filter(|f| f.box_index == b)
-        .fold([0.0; 3], |acc, f| add(acc, f.force));
-    let mut a = scale(total, 1.0 / spec.mass);
+    let mut a = scale(total_force(ctx, t, b), 1.0 / spec.mass);
     if now.mode != BoxMode::Stable {
         a[2] -= ctx.s.limits.gravity;
     }
@@ -460,11 +464,7 @@ pub(crate) fn rest(ctx: &Ctx, acc: &mut Acc) {
         if st.mode == BoxMode::Stable {
             continue;
         }
-        let total = ctx.steps()[t]
-            .forces
-            .iter()
-            .filter(|f| f.box_index == b)
-            .fold([0.0; 3], |acc, f| add(acc, f.force));
+        let total = total_force(ctx, t, b);
         let weight = [0.0, 0.0, spec.mass * ctx.s.limits.gravity];
         let e = dist(total, weight);
         acc.add(e, || {

@@ -39,6 +39,12 @@ impl BoxMode {
         BoxMode::ALL.iter().position(|&m| m == self).unwrap_or(0)
     }
 
+    /// Whether the box is carried (manipulated or a quadruped body): the
+    /// only modes in which contact forces act on it.
+    pub fn is_carried(self) -> bool {
+        matches!(self, BoxMode::Manipulated | BoxMode::QuadrupedBody)
+    }
+
     /// snake_case name (as in scenario files and plan.json).
     pub fn name(self) -> &'static str {
         match self {
@@ -293,10 +299,7 @@ impl StepModes {
     /// becomes stable or free its latches may still be closed (the force of
     /// the knot before acts until then), but they carry none.
     pub fn is_carried(&self, b: usize) -> bool {
-        matches!(
-            self.box_modes.get(b),
-            Some(BoxMode::Manipulated | BoxMode::QuadrupedBody)
-        )
+        self.box_modes.get(b).is_some_and(|m| m.is_carried())
     }
 
     /// Whether the latch of unit `l`'s end `e` on face `face` of box `b`

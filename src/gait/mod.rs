@@ -576,12 +576,7 @@ pub fn read_gait(path: &Path) -> Result<Gait> {
 /// The gait next to a plan (`DIR/gait.json` for `DIR/plan.json`), if that
 /// file exists.
 pub fn gait_beside(plan_path: &Path) -> Option<PathBuf> {
-    let dir = plan_path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let path = dir.join(GAIT_FILE);
-    path.is_file().then_some(path)
+    crate::output::file_beside(plan_path, GAIT_FILE)
 }
 
 /// What [`refine_and_write`] produced.

@@ -31,6 +31,18 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     std::fs::rename(&tmp, path).map_err(io)
 }
 
+/// The file `name` in the directory of `plan_path` (the current directory
+/// for a bare file name), if it exists: a `gait.json` or `simulation.json`
+/// beside its plan.
+pub fn file_beside(plan_path: &Path, name: &str) -> Option<PathBuf> {
+    let dir = plan_path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let path = dir.join(name);
+    path.is_file().then_some(path)
+}
+
 /// Serialises a plan to pretty JSON and writes it atomically.
 pub fn write_plan(path: &Path, plan: &plan::Plan) -> Result<()> {
     let text = serde_json::to_string_pretty(plan).map_err(|e| Error::Plan(e.to_string()))?;

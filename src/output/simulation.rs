@@ -120,12 +120,7 @@ pub struct SimulationReport {
 
 /// `simulation.json` in the plan's directory, if there is one.
 pub fn simulation_beside(plan_path: &Path) -> Option<PathBuf> {
-    let dir = plan_path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let path = dir.join(SIMULATION_FILE);
-    path.is_file().then_some(path)
+    super::file_beside(plan_path, SIMULATION_FILE)
 }
 
 /// Writes a report as pretty JSON, atomically.

@@ -13,13 +13,14 @@
 
 use limms::check::check_plan;
 use limms::formulation::{BoxMode, ContactKind, Target, UnitMode};
-use limms::output::plan::Plan;
+use limms::output::plan::{CheckReport, Plan};
 use limms::output::read_plan;
 use limms::scenario::Scenario;
 
-/// The fixture plan of built-in scenario `name`, after asserting that it is
-/// that scenario, complete, polished to ≤ 1e-6 and passes the checker.
-fn checked_plan(name: &str) -> (Scenario, Plan) {
+/// The fixture plan of built-in scenario `name` and the checker's report on
+/// it, after asserting that it is that scenario, complete and polished to
+/// ≤ 1e-6.
+fn fixture_plan(name: &str) -> (Scenario, Plan, CheckReport) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/fixtures")
         .join(format!("{name}.plan.json"));
@@ -37,6 +38,13 @@ fn checked_plan(name: &str) -> (Scenario, Plan) {
         p.polish.max_violation_after
     );
     let report = check_plan(&p, 1e-6);
+    (s, p, report)
+}
+
+/// The fixture plan of built-in scenario `name` ([`fixture_plan`]), after
+/// asserting that it passes the checker.
+fn checked_plan(name: &str) -> (Scenario, Plan) {
+    let (s, p, report) = fixture_plan(name);
     assert!(
         report.passed,
         "{name}: max violation {:.3e}: {:#?}",
@@ -45,23 +53,13 @@ fn checked_plan(name: &str) -> (Scenario, Plan) {
     (s, p)
 }
 
-/// The fixture plan of built-in scenario `name` made before the box-physics
-/// families (`landing`, `path`, `rest`, and forces that last their step):
-/// the scenario as it is now, complete and polished, and rejected by the
-/// checker in exactly the families `rejected` — the known gap until the
-/// scenario plans under the box physics (README, Status).
+/// The fixture plan of built-in scenario `name` ([`fixture_plan`]) made
+/// before the box-physics families (`landing`, `path`, `rest`, and forces
+/// that last their step), rejected by the checker in exactly the families
+/// `rejected` — the known gap until the scenario plans under the box physics
+/// (README, Status).
 fn plan_of_the_idealised_model(name: &str, rejected: &[&str]) -> (Scenario, Plan) {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/fixtures")
-        .join(format!("{name}.plan.json"));
-    let p = read_plan(&path).unwrap_or_else(|e| panic!("{name}: {e}"));
-    let s = Scenario::load(name).expect("built in");
-    assert!(
-        s == p.scenario.without_flag_rules(),
-        "{name}: another scenario"
-    );
-    assert!(p.complete && p.polish.max_violation_after <= 1e-6, "{name}");
-    let report = check_plan(&p, 1e-6);
+    let (s, p, report) = fixture_plan(name);
     let failed: Vec<&str> = report
         .families
         .iter()
