@@ -107,6 +107,7 @@ struct Measured {
     solref: Vec<f64>,
     solimp: Vec<f64>,
     cone: String,
+    multiccd: bool,
     boxes: Vec<MeasuredBox>,
 }
 
@@ -383,6 +384,7 @@ fn judge(
             solref: measured.solref,
             solimp: measured.solimp,
             cone: measured.cone,
+            multiccd: measured.multiccd,
         },
         settle,
         thresholds: th,

@@ -282,6 +282,7 @@ fn viewer_draws_the_simulated_boxes() {
             solref: vec![],
             solimp: vec![],
             cone: "elliptic".into(),
+            multiccd: true,
         },
         settle: 1.0,
         thresholds: THRESHOLDS,

@@ -37,6 +37,11 @@ the larger of a pair), SOLREF (time constant, damping ratio: a stiff,
 overdamped contact) and SOLIMP (impedance 0.95 → 0.99 over 1 mm of
 penetration); elliptic friction cones (Coulomb's circle, not MuJoCo's
 default pyramid). A box resting under gravity sinks well below 1 mm.
+Multi-point convex collision (mjENBL_MULTICCD): the floor blocks are
+meshes, and without it MuJoCo touches a box and a mesh at one point, so a
+box landing flat pivots on that point and tumbles (a 4.2 m/s landing
+inside the friction cone tipped 0.38 rad and slid 4.6 cm); with it a face
+on a face gets a contact patch of up to four points, as a rigid box has.
 
 Output (REPORT.json), measurements only; `limms simulate` judges them:
 
@@ -71,6 +76,7 @@ def contact_parameters(m):
     """Stiff, condim-3, elliptic-cone contacts of the boxes (see the module doc)."""
     m.opt.timestep = TIMESTEP
     m.opt.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+    m.opt.enableflags |= mujoco.mjtEnableBit.mjENBL_MULTICCD
     for g in range(m.ngeom):
         if m.geom_contype[g] or m.geom_conaffinity[g]:
             m.geom_condim[g] = 3
@@ -151,6 +157,7 @@ def main():
         "solref": list(SOLREF),
         "solimp": list(SOLIMP),
         "cone": "elliptic",
+        "multiccd": True,
         "boxes": [],
     }
     for i, (b, a) in enumerate(boxes):

@@ -100,6 +100,9 @@ pub struct Engine {
     pub solimp: Vec<f64>,
     /// Friction cone (`elliptic`).
     pub cone: String,
+    /// Multi-point convex collision: a face on a face touches at a patch of
+    /// points, not at one.
+    pub multiccd: bool,
 }
 
 /// `simulation.json`.

@@ -2,9 +2,10 @@
 //! committed fixture plans, in the MuJoCo venv of `mujoco.rs` (made on
 //! first use; the tests fail, never skip, when it cannot be made).
 //!
-//! The figures asserted are what physics says of the fixtures today: most
-//! of them fail the judge, and the tests assert that it catches that (and
-//! one synthetic plan that physics agrees with passes).
+//! The figures asserted are what physics says of the fixtures today: the
+//! plans of the box-physics model pass, and the plans of the idealised
+//! model before it (`*-idealised`, light-box) fail where that model parts
+//! from physics.
 
 use std::path::{Path, PathBuf};
 
@@ -72,22 +73,38 @@ fn deviation_at(name: &str, b: &BoxVerdict, knots: std::ops::Range<usize>) -> f6
 }
 
 #[test]
-fn throwing_box_lands_in_its_goal_but_slides_on_the_shelf() {
+fn throwing_box_lands_in_its_goal_and_stays() {
     // Physics follows the throw to the landing (knot 12, 4.2 m/s down and
-    // 1.9 m/s sideways, inside the cone of μ = 0.6), where the box comes to
-    // rest inside its goal, but a few cm on from the planned landing point:
-    // the judge's 2 cm fails it at knot 13.
+    // 1.9 m/s sideways, inside the cone of μ = 0.6) and the box stops
+    // there, inside its goal.
     let (code, out, _, report) = simulate_fixture("throwing");
-    assert_eq!(code, 1, "{out}");
+    assert_eq!(code, 0, "{out}");
     assert_eq!(report.engine.mujoco_version, "3.3.7");
+    assert!(report.engine.multiccd);
     let b = only_box(&report);
     assert_eq!(b.samples.len(), 14);
-    assert!(deviation_at("throwing", b, 0..13) < 5e-3, "{b:?}");
-    assert_eq!(b.worst_knot, 13, "{b:?}");
-    assert!((0.02..0.1).contains(&b.worst_deviation), "{b:?}");
+    assert!(b.worst_deviation < 5e-3, "{b:?}");
     assert!(b.inside_goal && b.final_speed < 0.05, "{b:?}");
-    assert!(!b.passed);
-    assert!(out.contains("FAIL"), "{out}");
+    assert!(b.passed && out.contains("PASS"), "{out}");
+}
+
+#[test]
+fn a_landing_outside_the_friction_cone_slides_off_the_shelf() {
+    // The throwing plan of the model before box physics stops the box dead
+    // on the shelf from 7.8 m/s sideways and 1.0 m/s down, far outside the
+    // cone: physics follows it to the landing and then the box slides off
+    // the shelf's far side and falls.
+    let (code, out, _, report) = simulate_fixture("throwing-idealised");
+    assert_eq!(code, 1, "{out}");
+    let b = only_box(&report);
+    let landing = b.samples.len() - 1;
+    assert!(
+        deviation_at("throwing-idealised", b, 0..landing) < 5e-3,
+        "{b:?}"
+    );
+    assert!(!b.passed && !b.inside_goal, "{b:?}");
+    assert!(b.final_speed > 1.0, "{b:?}");
+    assert!(b.final_position[0] > 3.0, "{b:?}");
 }
 
 /// The render beside a simulation.json embeds the simulated boxes.
@@ -107,10 +124,12 @@ fn render_embeds_the_simulation() {
 }
 
 #[test]
-fn heavy_box_and_quadruped_walk_agree_with_physics() {
-    // Four legs carry the box and set it down inside the landing cone:
-    // MuJoCo keeps it within a few mm of the plan and at rest in its goal.
-    for name in ["heavy-box", "quadruped-walk"] {
+fn the_new_model_fixtures_agree_with_physics() {
+    // Four legs set heavy-box and quadruped-walk down inside the landing
+    // cone; truck-jump's legs drop the box onto the ground (2.6 m/s down,
+    // 1.3 m/s sideways: inside the cone, near its edge). MuJoCo keeps each
+    // within a few mm of the plan and at rest in its goal.
+    for name in ["heavy-box", "quadruped-walk", "truck-jump"] {
         let (code, out, _, report) = simulate_fixture(name);
         assert_eq!(code, 0, "{name}: {out}");
         let b = only_box(&report);
@@ -118,18 +137,6 @@ fn heavy_box_and_quadruped_walk_agree_with_physics() {
         assert!(b.worst_deviation < 0.01, "{name}: {b:?}");
         assert!(b.final_speed < 0.05, "{name}: {b:?}");
     }
-}
-
-#[test]
-fn truck_jump_box_slides_out_of_its_goal_after_landing() {
-    // The box lands on the ground at the last knot within mm of the plan
-    // (2.6 m/s down, 1.3 m/s sideways: inside the cone, near its edge), then
-    // slides on out of its goal in the second after it.
-    let (code, _, _, report) = simulate_fixture("truck-jump");
-    assert_eq!(code, 1);
-    let b = only_box(&report);
-    assert!(b.worst_deviation < 0.01, "{b:?}");
-    assert!(!b.inside_goal && b.goal_excess > 0.05, "{b:?}");
 }
 
 #[test]
