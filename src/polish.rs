@@ -138,11 +138,14 @@ fn whole_horizon<'a>(
     nb
 }
 
+/// The violation per family of `states` in the reference model `nb`, with
+/// every box-pair plane placed for them.
 fn evaluate(nb: &NlpBuilder, states: &[KnotState], arrivals: &[Vec<[f64; 3]>]) -> Vec<f64> {
     let mut x = nb.model.initial.clone();
     for (t, kv) in nb.knots.iter().enumerate() {
         kv.write(&states[t], &arrivals[t], &mut x);
     }
+    nb.place_box_pair_planes(&mut x);
     violations(&nb.model, &x)
 }
 

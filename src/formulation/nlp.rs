@@ -292,7 +292,43 @@ pub struct NlpBuilder<'a> {
     /// not by its square, which the solver's tolerance let through
     /// (truck-jump: 2e-5 N across, 1e-10 N down).
     pub friction_pyramid: bool,
+    /// The planes between two boxes' paths, one per pair and step
+    /// ([`NlpBuilder::add_couplings`]).
+    pub box_pair_planes: Vec<BoxPairPlane>,
     prev_box_modes: Option<Vec<BoxMode>>,
+}
+
+/// The axis-aligned plane x_k = c that keeps two boxes' paths apart over one
+/// step: c ≥ e for every `floors` expression (the control points of the box
+/// on the lower side, plus its half-size) and c ≤ e for every `ceilings` one
+/// (the other box's, minus its half-size).
+#[derive(Debug, Clone)]
+pub struct BoxPairPlane {
+    /// The plane's offset c, a free variable of the model.
+    pub c: Var,
+    /// Lower bounds of c.
+    pub floors: Vec<Expr>,
+    /// Upper bounds of c.
+    pub ceilings: Vec<Expr>,
+}
+
+impl BoxPairPlane {
+    /// The c that breaks the plane's rows least at `x` (the boxes' values):
+    /// midway between its highest floor and lowest ceiling, so no row is
+    /// broken when the boxes are apart and both sides equally when not.
+    pub fn best(&self, x: &[f64]) -> f64 {
+        let lo = self
+            .floors
+            .iter()
+            .map(|e| e.eval(x))
+            .fold(f64::NEG_INFINITY, f64::max);
+        let hi = self
+            .ceilings
+            .iter()
+            .map(|e| e.eval(x))
+            .fold(f64::INFINITY, f64::min);
+        0.5 * (lo + hi)
+    }
 }
 
 fn fam(f: Family) -> usize {
@@ -310,6 +346,7 @@ impl<'a> NlpBuilder<'a> {
             proximal: 1e-6,
             coupled: false,
             friction_pyramid: false,
+            box_pair_planes: Vec::new(),
             prev_box_modes: None,
         }
     }
@@ -901,13 +938,13 @@ impl<'a> NlpBuilder<'a> {
     /// axis-aligned plane x_k = c (`modes_t.box_pair_sides`, c free):
     /// σ·(P_k − c) ≥ h1_k for the Bézier control points P of box b1's path
     /// and σ·(c − Q_k) ≥ h2_k for those of b2 (the middle point only for a
-    /// box that moves at t).
+    /// box that moves at t). c starts at its [`BoxPairPlane::best`] value
+    /// for the model's start.
     fn box_pairs_apart(&mut self, t: usize, dt: f64, modes_t: &StepModes) {
         let s = self.s;
         let (lo, hi) = self.world.bounds;
         for &(b1, b2, k, sign) in &modes_t.box_pair_sides {
-            let at = |b: usize| self.model.initial[self.knots[t].box_position[b][k].index()];
-            let c = self.model.var(lo[k], hi[k], 0.5 * (at(b1) + at(b2)));
+            let (mut floors, mut ceilings) = (Vec::new(), Vec::new());
             for (b, away) in [(b1, sign), (b2, -sign)] {
                 let half = s.boxes[b].size[k] / 2.0;
                 let (k0, k1) = (&self.knots[t], &self.knots[t + 1]);
@@ -917,12 +954,44 @@ impl<'a> NlpBuilder<'a> {
                     let v0 = k0.box_velocity[b].expect("set by add_couplings")[k];
                     points.push(Expr::from(p0) + (dt / 2.0) * v0);
                 }
+                // away·(P − c) ≥ half: c ≤ P − half on the upper side
+                // (away = +1), c ≥ P + half on the lower one.
                 for p in points {
-                    // away·(P − c) ≥ half.
-                    self.model
-                        .le(half - away * (p - Expr::from(c)), fam(Family::Collision));
+                    if away > 0.0 {
+                        ceilings.push(p - half);
+                    } else {
+                        floors.push(p + half);
+                    }
                 }
             }
+            let mut plane = BoxPairPlane {
+                c: Var(0),
+                floors,
+                ceilings,
+            };
+            let start = plane.best(&self.model.initial);
+            plane.c = self.model.var(lo[k], hi[k], start);
+            let c = Expr::from(plane.c);
+            for e in &plane.floors {
+                self.model.le(e.clone() - c.clone(), fam(Family::Collision));
+            }
+            for e in &plane.ceilings {
+                self.model.le(c.clone() - e.clone(), fam(Family::Collision));
+            }
+            self.box_pair_planes.push(plane);
+        }
+    }
+
+    /// Sets every box-pair plane of `x` to its [`BoxPairPlane::best`] value
+    /// for the box states in `x`. A plane's c belongs to no knot, so writing
+    /// knot states (e.g. polished ones, to measure their violations) leaves
+    /// it where the model started, between the boxes as they were.
+    pub fn place_box_pair_planes(&self, x: &mut [f64]) {
+        for plane in &self.box_pair_planes {
+            let i = plane.c.index();
+            x[i] = plane
+                .best(x)
+                .clamp(self.model.lower[i], self.model.upper[i]);
         }
     }
 

@@ -103,3 +103,88 @@ fn a_box_held_out_of_the_arms_reach_is_repaired_by_the_coupled_tail() {
         "hardware-lift",
     );
 }
+
+/// Polish measures an iterate's violations (and so whether the planner takes
+/// it) by writing the polished knot states into the whole-horizon model. The
+/// plane x_k = c between two boxes' paths belongs to no knot, so it must be
+/// placed for the states written: left where the model started it (between
+/// the boxes as the fixed-mode LP had them), it reported 0.09 m of
+/// `collision` on every two-box iterate whose coupled tail moved a box up to
+/// the other (tests/scenarios/two-boxes.toml), and the planner took none of
+/// them although the checker passed them.
+#[test]
+fn the_plane_between_two_boxes_is_placed_for_the_states_measured() {
+    use limms::formulation::nlp::{KnotState, NlpBuilder};
+    use limms::formulation::{Family, StepModes};
+
+    let mut s = Scenario::from_toml(
+        include_str!("../scenarios/two-boxes.toml"),
+        "two-boxes.toml",
+    )
+    .unwrap();
+    // No units: the collision rows are the two boxes' only.
+    s.units.count = 0;
+    let world = World::new(&s);
+    // Box a (0) on the −y side of box b (1) over steps 0 → 1 and 1 → 2.
+    let modes = |sides: Vec<(usize, usize, usize, f64)>, path: Option<usize>| StepModes {
+        box_modes: vec![BoxMode::Stable; 2],
+        box_regions: vec![0, 0],
+        box_path_regions: vec![path; 2],
+        box_pair_sides: sides,
+        unit_modes: Vec::new(),
+        point_regions: Vec::new(),
+        ground_contact: Vec::new(),
+        wall: Vec::new(),
+        box_anchor: Vec::new(),
+        opening: Vec::new(),
+        chains: Vec::new(),
+    };
+    let apart = vec![(0, 1, 1, -1.0)];
+    let modes = [
+        modes(apart.clone(), Some(0)),
+        modes(apart, Some(0)),
+        modes(Vec::new(), None),
+    ];
+    // Knot 0 holds the boxes at their starts (a at y = −0.35, b at 0.05);
+    // b then stands at 0.26 (its −y face at 0.11).
+    let state = |a_y: f64, b_y: f64| KnotState {
+        box_position: vec![[0.85, a_y, 0.15], [0.85, b_y, 0.15]],
+        box_velocity: vec![[0.0; 3]; 2],
+        ..KnotState::default()
+    };
+    let knots = |a_last: f64| [state(-0.35, 0.05), state(-0.35, 0.26), state(a_last, 0.26)];
+    // Built around a at its start at every knot ...
+    let mut nb = NlpBuilder::new(&s, &world);
+    for (t, (m, st)) in modes.iter().zip(knots(-0.35)).enumerate() {
+        nb.add_knot(t, m, &st);
+    }
+    let zeros = vec![vec![[0.0; 3]; 2]; 3];
+    nb.add_couplings(&modes, &zeros, &zeros);
+    assert_eq!(nb.box_pair_planes.len(), 2);
+    let collision = |x: &[f64]| {
+        nb.model
+            .violations(x, Family::ALL.len(), Family::Bounds.index())[Family::Collision.index()]
+    };
+    assert!(collision(&nb.model.initial) < 1e-12);
+    // ... and measured with a set down at y = −0.04 at knot 2, its +y face
+    // on b's −y face: apart, touching.
+    let measured = |a_last: f64| {
+        let mut x = nb.model.initial.clone();
+        for (t, st) in knots(a_last).iter().enumerate() {
+            nb.knots[t].write(st, &[[0.0; 3]; 2], &mut x);
+        }
+        let stale = collision(&x);
+        nb.place_box_pair_planes(&mut x);
+        (stale, collision(&x))
+    };
+    let (stale, placed) = measured(-0.04);
+    // Step 1 → 2's plane where the start put it, midway between a's +y face
+    // (−0.2) and b's −y face (0.11), cuts the set-down box by 0.155 m;
+    // placed for it, at 0.11, nothing.
+    assert!((stale - 0.155).abs() < 1e-9, "{stale}");
+    assert!(placed < 1e-12, "{placed}");
+    // Placing the plane hides no real overlap: a set down 4 cm into b
+    // breaks both sides by half of it.
+    let (_, overlap) = measured(0.0);
+    assert!((overlap - 0.02).abs() < 1e-9, "{overlap}");
+}
