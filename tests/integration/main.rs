@@ -28,3 +28,4 @@ mod simulate;
 mod solver_faults;
 mod steering;
 mod throwing;
+mod two_boxes;

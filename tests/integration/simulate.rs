@@ -28,7 +28,10 @@ fn simulate_fixture(name: &str) -> (i32, String, String, SimulationReport) {
     run(&plan)
 }
 
-fn run(plan: &Path) -> (i32, String, String, SimulationReport) {
+/// Runs `limms simulate` on `plan` in the venv: (exit code, stdout, stderr,
+/// the report it wrote beside the plan), after asserting one line per box
+/// and an exit code that agrees with the report.
+pub(crate) fn run(plan: &Path) -> (i32, String, String, SimulationReport) {
     let (code, out, err) = limms(&[
         "simulate",
         plan.to_str().unwrap(),

@@ -84,12 +84,23 @@ pub fn std_dev(v: &[f64]) -> f64 {
 /// Asserts that a box of `s`'s first box's size centred at `position` has
 /// every corner inside that box's goal (`what` names the plan in messages).
 pub fn assert_box_inside_goal(s: &limms::scenario::Scenario, position: [f64; 3], what: &str) {
-    let goal = limms::model::Polytope::from_shape(&s.boxes[0].goal.shape).expect("goal");
-    for c in limms::model::corner_offsets(s.boxes[0].size) {
+    assert_box_inside_its_goal(s, 0, position, what);
+}
+
+/// Asserts that box `b` of `s` centred at `position` has every corner inside
+/// its goal (`what` names the plan in messages).
+pub fn assert_box_inside_its_goal(
+    s: &limms::scenario::Scenario,
+    b: usize,
+    position: [f64; 3],
+    what: &str,
+) {
+    let goal = limms::model::Polytope::from_shape(&s.boxes[b].goal.shape).expect("goal");
+    for c in limms::model::corner_offsets(s.boxes[b].size) {
         let q = [0, 1, 2].map(|k| position[k] + c[k]);
         assert!(
             goal.contains(q, 1e-6),
-            "{what}: corner {q:?} outside the goal"
+            "{what}: box {b}'s corner {q:?} outside its goal"
         );
     }
 }
