@@ -45,6 +45,9 @@ fn the_unit_mounts_by_its_base_then_latches_the_wall_and_lifts_the_box() {
     );
     let (code, stdout, stderr) = limms(&["check", plan_file, "--scenario", "hardware-lift"]);
     assert_eq!(code, 0, "{stdout}{stderr}");
+    // And physics agrees: MuJoCo under the plan's own forces, the box held
+    // by the last knot's forces for a second after it (goal mode `any`).
+    crate::simulate::assert_physics_agrees("hardware-lift", &p);
 
     // The box is lifted into the goal: every corner inside, the centre at
     // least 0.15 m above its start.

@@ -9,7 +9,7 @@
 //! wide-truck do not plan under the box physics yet; their fixtures are
 //! plans of the idealised model, and the tests assert which physics
 //! families reject them. tests/integration/simulate.rs replays the fixtures
-//! in MuJoCo.
+//! in MuJoCo. quadruped-walk is also planned from scratch here.
 
 use limms::check::check_plan;
 use limms::formulation::{BoxMode, ContactKind, Target, UnitMode};
@@ -158,6 +158,30 @@ fn light_box_plan_lifts_the_box_with_two_arms_onto_the_step() {
 fn quadruped_walk_plan_walks_the_box_on_four_legs_into_the_goal() {
     let name = "quadruped-walk";
     let (s, p) = checked_plan(name);
+    let legs = four_legged_knots(name, &p);
+    assert!(legs.len() >= 3, "{name}: quadruped knots {legs:?}");
+    assert_put_down_in_the_goal(name, &s, &p);
+}
+
+/// quadruped-walk planned from scratch with the defaults, as `limms plan
+/// quadruped-walk` does (100 s on 2 cores, 2026-12-22): the one 4-unit
+/// paper scenario the suite re-plans. Checked by the checker and by
+/// physics, and for the behaviour: four legs carry the box into its goal.
+#[test]
+fn quadruped_walk_plans_fresh_on_four_legs_and_physics_agrees() {
+    let name = "quadruped-walk";
+    let s = Scenario::load(name).unwrap();
+    let p = limms::planner::plan(
+        &s,
+        &limms::planner::PlanSettings::default(),
+        &std::sync::atomic::AtomicBool::new(false),
+        &mut |_| {},
+    )
+    .unwrap_or_else(|e| panic!("{name}: {e}"));
+    assert!(p.complete);
+    let report = check_plan(&p, 1e-6);
+    assert!(report.passed, "{name}: {:#?}", report.families);
+    crate::simulate::assert_physics_agrees(name, &p);
     let legs = four_legged_knots(name, &p);
     assert!(legs.len() >= 3, "{name}: quadruped knots {legs:?}");
     assert_put_down_in_the_goal(name, &s, &p);

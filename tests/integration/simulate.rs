@@ -54,6 +54,19 @@ pub(crate) fn run(plan: &Path) -> (i32, String, String, SimulationReport) {
     (code, out, err, report)
 }
 
+/// Writes `plan` into a fresh directory and asserts that the physics judge
+/// (`limms simulate`) agrees with every box of it.
+pub(crate) fn assert_physics_agrees(name: &str, plan: &Plan) {
+    let dir = temp_dir(&format!("simulate-fresh-{name}"));
+    let path = dir.join("plan.json");
+    limms::output::write_plan(&path, plan).unwrap();
+    let (code, out, _, report) = run(&path);
+    assert_eq!(code, 0, "{name}: physics does not agree:\n{out}");
+    for b in &report.boxes {
+        assert!(b.passed && b.worst_deviation <= 0.02, "{name}: {b:?}");
+    }
+}
+
 fn only_box(report: &SimulationReport) -> &BoxVerdict {
     assert_eq!(report.boxes.len(), 1);
     &report.boxes[0]

@@ -40,6 +40,8 @@ fn throwing_releases_the_box_in_flight_into_the_goal_beyond_reach() {
     let report = check_plan(&p, 1e-6);
     assert!(report.passed, "{:#?}", report.families);
     assert!(p.check.passed);
+    // And physics agrees: MuJoCo under the plan's own forces.
+    crate::simulate::assert_physics_agrees("throwing", &p);
 
     let boxes: Vec<_> = p.steps.iter().map(|st| &st.boxes[0]).collect();
     let last = boxes.len() - 1;
