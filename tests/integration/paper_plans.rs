@@ -164,16 +164,24 @@ fn quadruped_walk_plan_walks_the_box_on_four_legs_into_the_goal() {
 }
 
 /// quadruped-walk planned from scratch with the defaults, as `limms plan
-/// quadruped-walk` does (100 s on 2 cores, 2026-12-22): the one 4-unit
+/// quadruped-walk` does (100 s on 2 cores, 2026-12-22; the MIP's wall-clock
+/// safety limits widened), the one 4-unit
 /// paper scenario the suite re-plans. Checked by the checker and by
 /// physics, and for the behaviour: four legs carry the box into its goal.
 #[test]
 fn quadruped_walk_plans_fresh_on_four_legs_and_physics_agrees() {
     let name = "quadruped-walk";
     let s = Scenario::load(name).unwrap();
+    // The defaults, but for the MIP's wall-clock limits: the work limits
+    // (100 nodes) end its solves, and on a loaded 2-core machine the first
+    // solve hit its 120 s safety limit before any solution (beside the rest
+    // of the suite, 2026-12-22), so here the limits are a wider safety net.
+    let mut settings = limms::planner::PlanSettings::default();
+    settings.admm.first_mip.time_limit = 900.0;
+    settings.admm.mip.time_limit = settings.admm.mip.time_limit.max(900.0);
     let p = limms::planner::plan(
         &s,
-        &limms::planner::PlanSettings::default(),
+        &settings,
         &std::sync::atomic::AtomicBool::new(false),
         &mut |_| {},
     )
