@@ -178,7 +178,7 @@ fn quadruped_walk_plans_fresh_on_four_legs_and_physics_agrees() {
     // of the suite, 2026-12-22), so here the limits are a wider safety net.
     let mut settings = limms::planner::PlanSettings::default();
     settings.admm.first_mip.time_limit = 900.0;
-    settings.admm.mip.time_limit = settings.admm.mip.time_limit.max(900.0);
+    settings.admm.mip.time_limit = 900.0;
     let p = limms::planner::plan(
         &s,
         &settings,

@@ -31,7 +31,7 @@ fn simulate_fixture(name: &str) -> (i32, String, String, SimulationReport) {
 /// Runs `limms simulate` on `plan` in the venv: (exit code, stdout, stderr,
 /// the report it wrote beside the plan), after asserting one line per box
 /// and an exit code that agrees with the report.
-pub(crate) fn run(plan: &Path) -> (i32, String, String, SimulationReport) {
+fn run(plan: &Path) -> (i32, String, String, SimulationReport) {
     let (code, out, err) = limms(&[
         "simulate",
         plan.to_str().unwrap(),
@@ -60,11 +60,23 @@ pub(crate) fn assert_physics_agrees(name: &str, plan: &Plan) {
     let dir = temp_dir(&format!("simulate-fresh-{name}"));
     let path = dir.join("plan.json");
     limms::output::write_plan(&path, plan).unwrap();
-    let (code, out, _, report) = run(&path);
-    assert_eq!(code, 0, "{name}: physics does not agree:\n{out}");
+    assert_physics_agrees_with_file(&path);
+}
+
+/// Runs the physics judge on the plan file `plan` and asserts that it
+/// agrees with every box (within 2 cm at every knot); returns its report.
+pub(crate) fn assert_physics_agrees_with_file(plan: &Path) -> SimulationReport {
+    let (code, out, _, report) = run(plan);
+    assert_eq!(
+        code,
+        0,
+        "{}: physics does not agree:\n{out}",
+        plan.display()
+    );
     for b in &report.boxes {
-        assert!(b.passed && b.worst_deviation <= 0.02, "{name}: {b:?}");
+        assert!(b.passed && b.worst_deviation <= 0.02, "{b:?}");
     }
+    report
 }
 
 fn only_box(report: &SimulationReport) -> &BoxVerdict {

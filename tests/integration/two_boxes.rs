@@ -97,12 +97,10 @@ fn assert_two_boxes_plan(plan: &Path) {
 
     // Physics agrees: both boxes within 2 cm of the plan at every knot, at
     // rest inside the goal 1 s after the last knot.
-    let (code, out, _, report) = crate::simulate::run(plan);
-    assert_eq!(code, 0, "{out}");
+    let report = crate::simulate::assert_physics_agrees_with_file(plan);
     assert_eq!(report.boxes.len(), 2);
     for b in &report.boxes {
-        assert!(b.passed && b.inside_goal, "{b:?}");
-        assert!(b.worst_deviation < 0.02, "{b:?}");
+        assert!(b.inside_goal && b.worst_deviation < 0.02, "{b:?}");
         assert!(b.final_speed < 0.05, "{b:?}");
     }
 }
