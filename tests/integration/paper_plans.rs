@@ -5,10 +5,9 @@
 //! solution (`paper_scenarios.rs`) and the end result here: each fixture is
 //! the built-in scenario as it is now (a changed TOML fails the test until
 //! the fixture is regenerated), passes a fresh run of the independent
-//! checker at 1e-6, and shows the behaviour the paper reports. light-box and
-//! wide-truck do not plan under the box physics yet; their fixtures are
-//! plans of the idealised model, and the tests assert which physics
-//! families reject them. tests/integration/simulate.rs replays the fixtures
+//! checker at 1e-6, and shows the behaviour the paper reports. wide-truck
+//! does not plan under the box physics yet; its fixture is a plan of the
+//! idealised model, and the test asserts which physics families reject it. tests/integration/simulate.rs replays the fixtures
 //! in MuJoCo. quadruped-walk is also planned from scratch here.
 
 use limms::check::check_plan;
@@ -131,14 +130,11 @@ fn arms_on_the_box(p: &Plan, t: usize) -> usize {
 }
 
 /// Exp. 3a: two wall-anchored arms hold the 0.5 kg box together and carry
-/// it onto the step; no legs. The committed plan is of the idealised model:
-/// its arms let go a knot before their force ends, it sets the box down
-/// sideways outside the friction cone, and its path cuts the ledge's edge
-/// (light-box does not plan under the box physics yet: no iterate polishes).
+/// it onto the step; no legs.
 #[test]
 fn light_box_plan_lifts_the_box_with_two_arms_onto_the_step() {
     let name = "light-box";
-    let (s, p) = plan_of_the_idealised_model(name, &["forces", "landing", "path"]);
+    let (s, p) = checked_plan(name);
     let dual: Vec<usize> = (0..p.steps.len())
         .filter(|&t| {
             p.steps[t].boxes[0].mode == BoxMode::Manipulated && arms_on_the_box(&p, t) >= 2

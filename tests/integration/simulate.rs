@@ -4,7 +4,7 @@
 //!
 //! The figures asserted are what physics says of the fixtures today: the
 //! plans of the box-physics model pass, and the plans of the idealised
-//! model before it (`*-idealised`, light-box) fail where that model parts
+//! model before it (`*-idealised`) fail where that model parts
 //! from physics.
 
 use std::path::{Path, PathBuf};
@@ -154,10 +154,10 @@ fn render_embeds_the_simulation() {
 #[test]
 fn the_new_model_fixtures_agree_with_physics() {
     // Four legs set heavy-box and quadruped-walk down inside the landing
-    // cone; truck-jump's legs drop the box onto the ground (2.6 m/s down,
+    // cone, and two arms set light-box's box down on the ledge; truck-jump's legs drop the box onto the ground (2.6 m/s down,
     // 1.3 m/s sideways: inside the cone, near its edge). MuJoCo keeps each
     // within a few mm of the plan and at rest in its goal.
-    for name in ["heavy-box", "quadruped-walk", "truck-jump"] {
+    for name in ["heavy-box", "light-box", "quadruped-walk", "truck-jump"] {
         let (code, out, _, report) = simulate_fixture(name);
         assert_eq!(code, 0, "{name}: {out}");
         let b = only_box(&report);
@@ -169,10 +169,10 @@ fn the_new_model_fixtures_agree_with_physics() {
 
 #[test]
 fn the_old_light_box_plan_cuts_the_ledge_and_falls_back() {
-    // light-box.plan.json is a plan of the model before box physics: its
+    // light-box-idealised.plan.json is a plan of the model before box physics: its
     // path cuts the ledge's edge between knots, and in MuJoCo the box hits
     // the ledge and falls back to the floor.
-    let (code, _, _, report) = simulate_fixture("light-box");
+    let (code, _, _, report) = simulate_fixture("light-box-idealised");
     assert_eq!(code, 1);
     let b = only_box(&report);
     assert!(!b.passed && !b.inside_goal, "{b:?}");
