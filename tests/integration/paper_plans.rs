@@ -1,14 +1,13 @@
 //! The paper's 4-unit scenarios end to end, from the plans `limms plan NAME`
 //! wrote (`tests/fixtures/NAME.plan.json`; how to regenerate them:
-//! tests/fixtures/README.md). Planning one takes 1–9 minutes on 2 cores,
+//! tests/fixtures/README.md). Planning one takes 2–21 minutes on 2 cores,
 //! too long for the suite, so the planner's part is tested on the first MIP
 //! solution (`paper_scenarios.rs`) and the end result here: each fixture is
 //! the built-in scenario as it is now (a changed TOML fails the test until
 //! the fixture is regenerated), passes a fresh run of the independent
-//! checker at 1e-6, and shows the behaviour the paper reports. wide-truck
-//! does not plan under the box physics yet; its fixture is a plan of the
-//! idealised model, and the test asserts which physics families reject it. tests/integration/simulate.rs replays the fixtures
-//! in MuJoCo. quadruped-walk is also planned from scratch here.
+//! checker at 1e-6, and shows the behaviour the paper reports.
+//! tests/integration/simulate.rs replays the fixtures in MuJoCo.
+//! quadruped-walk is also planned from scratch here.
 
 use limms::check::check_plan;
 use limms::formulation::{BoxMode, ContactKind, Target, UnitMode};
@@ -49,23 +48,6 @@ fn checked_plan(name: &str) -> (Scenario, Plan) {
         "{name}: max violation {:.3e}: {:#?}",
         report.max_violation, report.families
     );
-    (s, p)
-}
-
-/// The fixture plan of built-in scenario `name` ([`fixture_plan`]) made
-/// before the box-physics families (`landing`, `path`, `rest`, and forces
-/// that last their step), rejected by the checker in exactly the families
-/// `rejected` — the known gap until the scenario plans under the box physics
-/// (README, Status).
-fn plan_of_the_idealised_model(name: &str, rejected: &[&str]) -> (Scenario, Plan) {
-    let (s, p, report) = fixture_plan(name);
-    let failed: Vec<&str> = report
-        .families
-        .iter()
-        .filter(|f| !f.passed)
-        .map(|f| f.family.as_str())
-        .collect();
-    assert_eq!(failed, rejected, "{name}: {:#?}", report.families);
     (s, p)
 }
 
@@ -257,11 +239,8 @@ fn chain_to_a_wall(p: &Plan, t: usize, u: usize) -> Option<(usize, usize)> {
 /// (one latch cannot balance it), and it ends in the goal on the ledge.
 #[test]
 fn wide_truck_plan_lifts_the_box_with_two_add_arm_chains() {
-    // The committed plan is of the idealised model: its chains let go at
-    // the last knot while their force still acts (wide-truck does not plan
-    // under the box physics yet: the first MIP finds no solution in time).
     let name = "wide-truck";
-    let (s, p) = plan_of_the_idealised_model(name, &["forces"]);
+    let (s, p) = checked_plan(name);
     let held: Vec<usize> = (0..p.steps.len())
         .filter(|&t| p.steps[t].boxes[0].mode == BoxMode::Manipulated)
         .collect();

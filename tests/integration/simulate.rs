@@ -154,10 +154,17 @@ fn render_embeds_the_simulation() {
 #[test]
 fn the_new_model_fixtures_agree_with_physics() {
     // Four legs set heavy-box and quadruped-walk down inside the landing
-    // cone, and two arms set light-box's box down on the ledge; truck-jump's legs drop the box onto the ground (2.6 m/s down,
-    // 1.3 m/s sideways: inside the cone, near its edge). MuJoCo keeps each
-    // within a few mm of the plan and at rest in its goal.
-    for name in ["heavy-box", "light-box", "quadruped-walk", "truck-jump"] {
+    // cone, and two arms (light-box) or two chains (wide-truck) set the box
+    // down on the ledge; truck-jump's legs drop the box onto the ground
+    // (2.6 m/s down, 1.3 m/s sideways: inside the cone, near its edge).
+    // MuJoCo keeps each within a few mm of the plan and at rest in its goal.
+    for name in [
+        "heavy-box",
+        "light-box",
+        "quadruped-walk",
+        "truck-jump",
+        "wide-truck",
+    ] {
         let (code, out, _, report) = simulate_fixture(name);
         assert_eq!(code, 0, "{name}: {out}");
         let b = only_box(&report);
