@@ -235,6 +235,19 @@ struct SettingsArgs {
     /// (`"complete": false`, exit 5), as after Ctrl-C. Default: none.
     #[arg(long, value_name = "SECONDS")]
     max_time: Option<f64>,
+    /// Joint speed limit (`robot.joint_speed`): `report` leaves the joints
+    /// free and `limms check` reports their speeds; `enforce` makes polish
+    /// hold every joint's turn per step to ω·Δt/1.5, so the exported curve
+    /// through the knots stays within ω on the plan's own clock.
+    #[arg(long, value_enum, default_value_t = JointSpeedArg::Report)]
+    joint_speed: JointSpeedArg,
+}
+
+/// `--joint-speed`.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum JointSpeedArg {
+    Report,
+    Enforce,
 }
 
 /// Settings of the gait refinement (`limms refine-gait`, `limms plan --refine-gait`).
@@ -311,6 +324,10 @@ impl SettingsArgs {
         }
         let mut settings = PlanSettings {
             time_budget: self.max_time,
+            joint_speed: match self.joint_speed {
+                JointSpeedArg::Report => limms::polish::JointSpeed::Report,
+                JointSpeedArg::Enforce => limms::polish::JointSpeed::Enforce,
+            },
             ..PlanSettings::default()
         };
         settings.admm.iterations = self.iterations;
@@ -807,12 +824,17 @@ fn print_summary(p: &Plan) {
             e.joints.iter().map(f).fold(0.0, f64::max)
         };
         println!(
-            "  executability        joint speed max {:.3} rad/s (limit {}), joint torque max {:.3} N·m (limit {}): {} (reported, not enforced)",
+            "  executability        joint speed max {:.3} rad/s (limit {}), joint torque max {:.3} N·m (limit {}): {} ({}; reported, not counted)",
             max(|j| j.max_speed),
             e.joint_speed_limit,
             max(|j| j.max_torque),
             e.joint_torque_limit,
-            if e.within_limits { "within" } else { "EXCEEDED" }
+            if e.within_limits { "within" } else { "EXCEEDED" },
+            if p.polish.joint_speed_held {
+                "joint speed held by polish, torque not enforced"
+            } else {
+                "not enforced"
+            }
         );
     }
 }

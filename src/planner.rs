@@ -15,7 +15,7 @@ use crate::output::plan::{
     AdmmSection, BoxState, Connection, ContactForce, EarlyStop, Frame, Plan, PolishSection, Stats,
     Step, TimeLimitsHit, UnitState, SCHEMA_VERSION,
 };
-use crate::polish::{self, PolishOutcome, PolishScope};
+use crate::polish::{self, JointSpeed, PolishOutcome, PolishScope};
 use crate::scenario::{ResolvedRule, RuleKind, Scenario};
 use crate::solve::{MipBackend, MipSettings, MipSolverChoice, MipStatus, NlpSettings};
 use crate::Result;
@@ -39,6 +39,9 @@ pub struct PlanSettings {
     /// best plan so far is returned, not complete, with
     /// [`EarlyStop::TimeBudget`].
     pub time_budget: Option<f64>,
+    /// Whether polish holds the joints to `robot.joint_speed` (default
+    /// [`JointSpeed::Report`]: reported by the checker, not held).
+    pub joint_speed: JointSpeed,
 }
 
 impl Default for PlanSettings {
@@ -49,6 +52,7 @@ impl Default for PlanSettings {
             mip_solver: MipSolverChoice::Highs,
             check_tolerance: 1e-6,
             time_budget: None,
+            joint_speed: JointSpeed::Report,
         }
     }
 }
@@ -151,6 +155,7 @@ fn plan_until(
             &nlp_backend,
             &settings.polish,
             PolishScope::UntilFirstFailure,
+            settings.joint_speed,
         );
         polish_seconds += pol.seconds;
         polish_time_limits += pol.time_limits;
@@ -211,6 +216,7 @@ fn plan_until(
             &nlp_backend,
             &settings.polish,
             PolishScope::AllKnots,
+            settings.joint_speed,
         );
         polish_seconds += pol.seconds;
         polish_time_limits += pol.time_limits;
@@ -466,6 +472,7 @@ pub fn assemble(
             violation_after: family_map(&pol.violation_after),
             iterations: pol.iterations,
             coupled_from: pol.coupled_from,
+            joint_speed_held: pol.joint_speed == JointSpeed::Enforce,
         },
         stats: Stats {
             mip_solver: String::new(),
@@ -519,6 +526,7 @@ mod tests {
             time_limits: 0,
             seconds: 0.0,
             size: (0, 0, 0),
+            joint_speed: JointSpeed::Report,
         }
     }
 

@@ -17,9 +17,10 @@
 //! reported before (at the ADMM iterate) and after.
 
 use crate::admm::AdmmOutcome;
-use crate::formulation::nlp::{KnotState, NlpBuilder};
-use crate::formulation::{BoxMode, Family, UnitMode};
+use crate::formulation::nlp::{held_end_links, joint_cos_sin, KnotState, NlpBuilder};
+use crate::formulation::{BoxMode, Family, StepModes, UnitMode};
 use crate::model::World;
+use crate::model::LINKS;
 use crate::scenario::Scenario;
 use crate::solve::{CompiledNlp, GiveUp, NlpBackend, NlpModel, NlpSettings, NlpStatus};
 
@@ -49,6 +50,8 @@ pub struct PolishOutcome {
     pub seconds: f64,
     /// Free variables and (equality, inequality) rows of the reference model.
     pub size: (usize, usize, usize),
+    /// Whether the joint speeds were held to the limit.
+    pub joint_speed: JointSpeed,
 }
 
 impl PolishOutcome {
@@ -119,22 +122,27 @@ fn guess(admm: &AdmmOutcome, t: usize) -> KnotState {
     g
 }
 
+/// What the whole-horizon models of one polish are built from.
+struct Horizon<'a> {
+    s: &'a Scenario,
+    world: &'a World,
+    admm: &'a AdmmOutcome,
+    /// Whether the joint speeds are held ([`JointSpeed::Enforce`]).
+    joint_speed: bool,
+}
+
 /// The whole-horizon model with all constraints of both sides (the
 /// reference that measures violations, and the coupled tail's NLP), its
 /// knots started from `starts` (indexed by knot).
-fn whole_horizon<'a>(
-    s: &'a Scenario,
-    world: &'a World,
-    admm: &AdmmOutcome,
-    starts: &[KnotState],
-) -> NlpBuilder<'a> {
-    let mut nb = NlpBuilder::new(s, world);
+fn whole_horizon<'a>(h: &Horizon<'a>, starts: &[KnotState]) -> NlpBuilder<'a> {
+    let mut nb = NlpBuilder::new(h.s, h.world);
     nb.coupled = true;
     nb.friction_pyramid = true;
-    for (t, modes) in admm.modes.iter().enumerate() {
+    nb.joint_speed = h.joint_speed;
+    for (t, modes) in h.admm.modes.iter().enumerate() {
         nb.add_knot(t, modes, &starts[t]);
     }
-    nb.add_couplings(&admm.modes, &admm.box_velocity, &admm.box_arrival);
+    nb.add_couplings(&h.admm.modes, &h.admm.box_velocity, &h.admm.box_arrival);
     nb
 }
 
@@ -153,6 +161,57 @@ fn violations(m: &NlpModel, x: &[f64]) -> Vec<f64> {
     m.violations(x, Family::ALL.len(), Family::Bounds.index())
 }
 
+/// How far the joints of unit `l` turn from `prev` to `st` (modes
+/// `prev_modes`, `modes`): Σ (1 − cos Δθ) over its joints, the rolls of end
+/// links held in the same latch included.
+fn joint_travel(
+    s: &Scenario,
+    prev: &KnotState,
+    st: &KnotState,
+    prev_modes: &StepModes,
+    modes: &StepModes,
+    l: usize,
+) -> f64 {
+    let axes = &s.robot.joint_axes;
+    let joints: f64 = (1..LINKS)
+        .filter_map(|k| {
+            let (c0, s0, _) = joint_cos_sin(axes[k - 1], k, &prev.axes[l], &prev.bends[l])?;
+            let (c1, s1, _) = joint_cos_sin(axes[k - 1], k, &st.axes[l], &st.bends[l])?;
+            Some(1.0 - (c0 * c1 + s0 * s1))
+        })
+        .sum();
+    let ends: f64 = held_end_links(&s.robot, prev_modes, modes, l)
+        .into_iter()
+        .map(|link| 1.0 - crate::model::dot(prev.bends[l][link], st.bends[l][link]))
+        .sum();
+    joints + ends
+}
+
+/// Turns over the bend axes of every unit of `st` (z → −z on every link)
+/// where that makes its joints travel less from `prev` ([`joint_travel`]).
+/// The points, link axes and every row of the NLP are the same either way
+/// (the bend angles change sign, twist angles do not): the turned pose is
+/// the same pose reached with less joint motion.
+fn align_joints(
+    s: &Scenario,
+    prev: &KnotState,
+    prev_modes: &StepModes,
+    modes: &StepModes,
+    st: &mut KnotState,
+) {
+    for l in 0..st.bends.len() {
+        let mut turned = st.clone();
+        for z in &mut turned.bends[l] {
+            *z = z.map(|c| -c);
+        }
+        if joint_travel(s, prev, &turned, prev_modes, modes, l)
+            < joint_travel(s, prev, st, prev_modes, modes, l)
+        {
+            st.bends[l] = turned.bends[l];
+        }
+    }
+}
+
 /// Adds Σ ‖p − p_target‖² over every joint point of knot `k` to the objective.
 fn track_pose(nb: &mut NlpBuilder, k: usize, target: &KnotState) {
     for (l, pts) in nb.knots[k].points.clone().iter().enumerate() {
@@ -162,6 +221,21 @@ fn track_pose(nb: &mut NlpBuilder, k: usize, target: &KnotState) {
             }
         }
     }
+}
+
+/// Whether polish holds the joints to the robot's speed limit
+/// (`robot.joint_speed`, ω).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum JointSpeed {
+    /// Not held: the checker reports the joint speeds (executability).
+    #[default]
+    Report,
+    /// Every joint turns by at most ω·Δt/1.5 per step
+    /// ([`crate::formulation::nlp::INTERPOLATION_PEAK`]),
+    /// so the curve `limms export --rate` draws through the knots stays
+    /// within ω on the plan's own clock; each knot's pose starts with its
+    /// bend axes turned to the side that travels less from the knot before.
+    Enforce,
 }
 
 /// How far polish goes when a knot fails.
@@ -184,10 +258,28 @@ pub fn polish(
     backend: &dyn NlpBackend,
     settings: &NlpSettings,
     scope: PolishScope,
+    joint_speed: JointSpeed,
 ) -> PolishOutcome {
     let clock = std::time::Instant::now();
-    let before: Vec<KnotState> = (0..admm.modes.len()).map(|t| guess(admm, t)).collect();
-    let reference_model = whole_horizon(s, world, admm, &before);
+    let enforce = joint_speed == JointSpeed::Enforce;
+    let mut before: Vec<KnotState> = (0..admm.modes.len()).map(|t| guess(admm, t)).collect();
+    for t in (1..before.len()).filter(|_| enforce) {
+        let (done, rest) = before.split_at_mut(t);
+        align_joints(
+            s,
+            &done[t - 1],
+            &admm.modes[t - 1],
+            &admm.modes[t],
+            &mut rest[0],
+        );
+    }
+    let horizon = Horizon {
+        s,
+        world,
+        admm,
+        joint_speed: enforce,
+    };
+    let reference_model = whole_horizon(&horizon, &before);
     let violation_before = evaluate(&reference_model, &before, &admm.box_arrival);
     let compiled = CompiledNlp::new(&reference_model.model);
     let size = (
@@ -205,7 +297,10 @@ pub fn polish(
     let mut iterations = 0;
     let mut time_limits = 0;
     for (t, modes) in admm.modes.iter().enumerate() {
-        let g = before[t].clone();
+        let mut g = before[t].clone();
+        if t > 0 && enforce {
+            align_joints(s, &states[t - 1], &admm.modes[t - 1], modes, &mut g);
+        }
         if failed_knot.is_some() && scope == PolishScope::UntilFirstFailure {
             states.push(g);
             continue;
@@ -248,8 +343,12 @@ pub fn polish(
         {
             let mut nb = NlpBuilder::new(s, world);
             nb.friction_pyramid = true;
+            nb.joint_speed = enforce;
             let k = nb.add_knot(t, modes, &start);
             nb.hold_box_and_forces(k, &g);
+            if t > 0 && enforce {
+                nb.joint_speed_from(k, &states[t - 1], &admm.modes[t - 1], modes, dt[t - 1]);
+            }
             if t > 0 {
                 let free_both: Vec<bool> = (0..s.units.count)
                     .map(|l| {
@@ -315,7 +414,7 @@ pub fn polish(
             // legs' reach: solve the rest of the horizon as one coupled NLP
             // in which the box moves by its dynamics.
             debug_assert_eq!(states.len(), t, "every knot before t is done");
-            let tail = polish_tail(s, world, admm, backend, settings, &before, &states);
+            let tail = polish_tail(&horizon, backend, settings, &before, &states);
             iterations += tail.iterations;
             time_limits += tail.time_limits;
             if let Some(done) = tail.solved {
@@ -349,6 +448,7 @@ pub fn polish(
         time_limits,
         seconds: clock.elapsed().as_secs_f64(),
         size,
+        joint_speed,
     }
 }
 
@@ -403,14 +503,13 @@ struct TailOutcome {
 /// every box rests from its first knot to the failed one (hardware-lift's
 /// knot 3, the box on its shelf: eight tails, 35 s, none feasible).
 fn polish_tail(
-    s: &Scenario,
-    world: &World,
-    admm: &AdmmOutcome,
+    h: &Horizon,
     backend: &dyn NlpBackend,
     settings: &NlpSettings,
     guesses: &[KnotState],
     done: &[KnotState],
 ) -> TailOutcome {
+    let (s, admm) = (h.s, h.admm);
     // The knot that failed is the first one not done.
     let failed = done.len();
     let from = failed.saturating_sub(TAIL_BACK).max(1).min(failed);
@@ -429,7 +528,7 @@ fn polish_tail(
         return out;
     }
     let starts: Vec<KnotState> = done.iter().chain(&guesses[failed..]).cloned().collect();
-    let mut nb = whole_horizon(s, world, admm, &starts);
+    let mut nb = whole_horizon(h, &starts);
     for (t, st) in done.iter().enumerate().take(from) {
         nb.hold_knot(t, st, &admm.box_arrival[t]);
     }

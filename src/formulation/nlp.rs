@@ -148,6 +148,96 @@ pub struct KnotVars {
     pub latch_moments: BTreeMap<(usize, usize), Var3>,
     /// Separating planes (a, b) per pair.
     pub planes: BTreeMap<(Body, Body), (Var3, Var)>,
+    /// Per unit, the joint angles the knot's own vectors carry, as cos θ
+    /// and sin θ ([`NlpBuilder::joint_speed`] only; empty otherwise).
+    pub joint_trig: Vec<Vec<JointTrig>>,
+}
+
+/// How much faster than its knot-to-knot average a joint may turn on the
+/// curve `limms export --rate` draws between knots: 1.5. The curve is a
+/// cubic Hermite with monotone tangents, each between the slopes of the
+/// steps beside its knot (or 0), so on a step whose slope and tangents are
+/// at most M the speed peaks at 1.5·M, mid-step, when both tangents are 0
+/// (at rest at both knots). Polish bounds each step's turn by ω·Δt/1.5,
+/// less 10 ppm so that its rows' 1e-7 tolerance cannot carry the curve's
+/// peak over ω.
+pub const INTERPOLATION_PEAK: f64 = 1.5 * (1.0 + 1e-5);
+
+/// Joint k's angle θ_k at a knot, for its speed limit: with u and u′ the
+/// vectors the joint turns (x_{k−1}, x_k about a shared bend axis z; z_{k−1},
+/// z_k about a shared twist axis x) and a its axis, w = a × u, cos θ = u·u′
+/// and sin θ = w·u′ (auxiliary variables, so every row stays bilinear).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointTrig {
+    /// Joint k (1…6): between links k−1 and k.
+    pub joint: usize,
+    /// The joint's kind (its axis is a bend or a twist axis).
+    pub axis: JointAxis,
+    /// w = a × u.
+    pub w: Var3,
+    /// cos θ_k.
+    pub cos: Var,
+    /// sin θ_k.
+    pub sin: Var,
+}
+
+/// The vectors joint k (1…6) turns and its axis, (u, u′, a), from link
+/// vectors x (axes) and z (bends) of one unit; `None` for a twist next to a
+/// latch (joint 1 or 6), whose angle the planner's gauge fixes at 0.
+pub fn joint_vectors<T: Copy>(
+    axis: JointAxis,
+    k: usize,
+    x: &[T; LINKS],
+    z: &[T; LINKS],
+) -> Option<(T, T, T)> {
+    match axis {
+        JointAxis::Twist if k == 1 || k == LINKS - 1 => None,
+        JointAxis::Twist => Some((z[k - 1], z[k], x[k])),
+        JointAxis::Bend => Some((x[k - 1], x[k], z[k])),
+    }
+}
+
+/// (cos θ_k, sin θ_k, w) of joint k from one unit's link vectors, as
+/// [`JointTrig`] defines them.
+pub fn joint_cos_sin(
+    axis: JointAxis,
+    k: usize,
+    x: &[[f64; 3]; LINKS],
+    z: &[[f64; 3]; LINKS],
+) -> Option<(f64, f64, [f64; 3])> {
+    let (u, u2, a) = joint_vectors(axis, k, x, z)?;
+    let w = cross(a, u);
+    Some((dot(u, u2), dot(w, u2), w))
+}
+
+/// The end links of unit `l` whose roll is its twist joint's angle (joint
+/// 1 or 6 a twist) and that stay in the same wall anchor or box face from
+/// `before` to `after` (boxes never rotate, so the latch holds the link's
+/// axis and the joint turns by the link's roll about it).
+pub fn held_end_links(
+    robot: &crate::scenario::Robot,
+    before: &StepModes,
+    after: &StepModes,
+    l: usize,
+) -> Vec<usize> {
+    End::BOTH
+        .into_iter()
+        .filter(|&e| {
+            let joint = if e == End::Base { 0 } else { LINKS - 2 };
+            robot.joint_axes[joint] == JointAxis::Twist
+                && (before
+                    .wall
+                    .iter()
+                    .any(|&(m, f, w)| (m, f) == (l, e) && after.wall.contains(&(m, f, w)))
+                    || before.box_anchor.iter().any(|&(m, f, b, face, _)| {
+                        (m, f) == (l, e)
+                            && after.box_anchor.iter().any(|&(m2, f2, b2, face2, _)| {
+                                (m2, f2, b2, face2) == (l, e, b, face)
+                            })
+                    }))
+        })
+        .map(|e| e.link())
+        .collect()
 }
 
 impl KnotVars {
@@ -221,6 +311,10 @@ impl KnotVars {
             out.extend(a);
             out.push(*b);
         }
+        for jt in self.joint_trig.iter().flatten() {
+            out.extend(jt.w);
+            out.extend([jt.cos, jt.sin]);
+        }
         out
     }
 }
@@ -270,6 +364,17 @@ impl KnotVars {
                 x[b.index()] = *bv;
             }
         }
+        for (l, trig) in self.joint_trig.iter().enumerate() {
+            for jt in trig {
+                if let Some((c, sn, w)) =
+                    joint_cos_sin(jt.axis, jt.joint, &st.axes[l], &st.bends[l])
+                {
+                    put(x, &jt.w, w);
+                    x[jt.cos.index()] = c;
+                    x[jt.sin.index()] = sn;
+                }
+            }
+        }
     }
 }
 
@@ -292,6 +397,10 @@ pub struct NlpBuilder<'a> {
     /// not by its square, which the solver's tolerance let through
     /// (truck-jump: 2e-5 N across, 1e-10 N down).
     pub friction_pyramid: bool,
+    /// Set to limit every joint's speed (polish): each knot gets the
+    /// auxiliary [`JointTrig`] variables, and [`NlpBuilder::joint_speed_from`]
+    /// and the couplings bound the turn of every joint between knots.
+    pub joint_speed: bool,
     /// The planes between two boxes' paths, one per pair and step
     /// ([`NlpBuilder::add_couplings`]).
     pub box_pair_planes: Vec<BoxPairPlane>,
@@ -346,6 +455,7 @@ impl<'a> NlpBuilder<'a> {
             proximal: 1e-6,
             coupled: false,
             friction_pyramid: false,
+            joint_speed: false,
             box_pair_planes: Vec::new(),
             prev_box_modes: None,
         }
@@ -449,6 +559,11 @@ impl<'a> NlpBuilder<'a> {
                     );
                 }
             }
+            kv.joint_trig.push(if self.joint_speed {
+                self.joint_trig(l, &x, &z, guess)
+            } else {
+                Vec::new()
+            });
             kv.points.push(pts);
             kv.axes.push(x);
             kv.bends.push(z);
@@ -879,6 +994,7 @@ impl<'a> NlpBuilder<'a> {
             }
             self.box_path(t, dt[t], &modes[t], &modes[t + 1]);
             self.box_pairs_apart(t, dt[t], &modes[t]);
+            self.joint_speed_between(t, dt[t], &modes[t], &modes[t + 1]);
             for l in 0..s.units.count {
                 let vp = s.limits.point_speed * dt[t];
                 for j in 0..FRAMES {
@@ -898,6 +1014,38 @@ impl<'a> NlpBuilder<'a> {
         }
         if let Some(last) = modes.last() {
             self.rest_at_end(last);
+        }
+    }
+
+    /// Joint speed limits over step t → t+1 with both knots free (the
+    /// coupled form of [`NlpBuilder::joint_speed_from`]): per joint,
+    /// cos θ[t]·cos θ[t+1] + sin θ[t]·sin θ[t+1] ≥ cos(ω·Δt/1.5), and
+    /// z[t]·z[t+1] ≥ cos(ω·Δt/1.5) for an end link held in the same latch.
+    /// Nothing unless [`NlpBuilder::joint_speed`] is set.
+    fn joint_speed_between(
+        &mut self,
+        t: usize,
+        dt: f64,
+        modes_t: &StepModes,
+        modes_next: &StepModes,
+    ) {
+        let Some(least) = self.least_cos(dt).filter(|_| self.joint_speed) else {
+            return;
+        };
+        let (a, b) = (self.knots[t].clone(), self.knots[t + 1].clone());
+        for l in 0..a.joint_trig.len() {
+            for (ja, jb) in a.joint_trig[l].iter().zip(&b.joint_trig[l]) {
+                self.model.ge(
+                    Expr::product(ja.cos, jb.cos, 1.0) + Expr::product(ja.sin, jb.sin, 1.0) - least,
+                    fam(Family::Speed),
+                );
+            }
+            for link in held_end_links(&self.s.robot, modes_t, modes_next, l) {
+                self.model.ge(
+                    dot3(&vec3(a.bends[l][link]), &vec3(b.bends[l][link])) - least,
+                    fam(Family::Speed),
+                );
+            }
         }
     }
 
@@ -1065,6 +1213,96 @@ impl<'a> NlpBuilder<'a> {
             self.model.lower[i] = x[i];
             self.model.upper[i] = x[i];
             self.model.initial[i] = x[i];
+        }
+    }
+
+    /// The [`JointTrig`] variables of unit `l` with link vectors `x`, `z`,
+    /// started from `guess`, and their defining rows (kinematics).
+    fn joint_trig(
+        &mut self,
+        l: usize,
+        x: &[Var3; LINKS],
+        z: &[Var3; LINKS],
+        guess: &KnotState,
+    ) -> Vec<JointTrig> {
+        let mut out = Vec::new();
+        for k in 1..LINKS {
+            let axis = self.s.robot.joint_axes[k - 1];
+            let (Some((u, u2, a)), Some((c0, s0, w0))) = (
+                joint_vectors(axis, k, x, z),
+                joint_cos_sin(axis, k, &guess.axes[l], &guess.bends[l]),
+            ) else {
+                continue;
+            };
+            let w = self.var3(-1.0, 1.0, w0);
+            let cos = self.model.var(-1.0, 1.0, c0);
+            let sin = self.model.var(-1.0, 1.0, s0);
+            self.eq3(vec3(w), cross3(&vec3(a), &vec3(u)), Family::Kinematics);
+            self.model.eq(
+                Expr::from(cos) - dot3(&vec3(u), &vec3(u2)),
+                fam(Family::Kinematics),
+            );
+            self.model.eq(
+                Expr::from(sin) - dot3(&vec3(w), &vec3(u2)),
+                fam(Family::Kinematics),
+            );
+            out.push(JointTrig {
+                joint: k,
+                axis,
+                w,
+                cos,
+                sin,
+            });
+        }
+        out
+    }
+
+    /// cos(ω·Δt / [`INTERPOLATION_PEAK`]), the least cosine of a joint's
+    /// turn over a step of `dt` at the joint speed limit ω, so that the
+    /// exported curve between the knots stays within ω too; `None` when the
+    /// limit allows half a turn.
+    fn least_cos(&self, dt: f64) -> Option<f64> {
+        let turn = self.s.robot.joint_speed * dt / INTERPOLATION_PEAK;
+        (turn < std::f64::consts::PI).then(|| turn.cos())
+    }
+
+    /// Joint speed limits of knot `k` relative to the fixed state `prev` of
+    /// the knot before (modes `prev_modes`), over a step of `dt`: every
+    /// joint's turn |θ − θ_prev| ≤ ω·Δt/1.5 ([`INTERPOLATION_PEAK`]), as
+    /// cos θ_prev·cos θ + sin θ_prev·sin θ ≥ cos(ω·Δt/1.5); and the twist
+    /// next to an end latched to the same wall anchor or box face at both
+    /// knots (its angle is the end link's roll about its fixed axis) as
+    /// z·z_prev ≥ cos(ω·Δt/1.5). Needs
+    /// [`NlpBuilder::joint_speed`] set before the knot was added.
+    pub fn joint_speed_from(
+        &mut self,
+        k: usize,
+        prev: &KnotState,
+        prev_modes: &StepModes,
+        modes: &StepModes,
+        dt: f64,
+    ) {
+        let Some(least) = self.least_cos(dt) else {
+            return;
+        };
+        let kv = self.knots[k].clone();
+        for (l, trig) in kv.joint_trig.iter().enumerate() {
+            for jt in trig {
+                let Some((c0, s0, _)) =
+                    joint_cos_sin(jt.axis, jt.joint, &prev.axes[l], &prev.bends[l])
+                else {
+                    continue;
+                };
+                self.model
+                    .ge(c0 * jt.cos + s0 * jt.sin - least, fam(Family::Speed));
+            }
+            for link in held_end_links(&self.s.robot, prev_modes, modes, l) {
+                let z = vec3(kv.bends[l][link]);
+                self.model.ge(
+                    dot3(&z, &const3(prev.bends[l][link])) - least,
+                    fam(Family::Speed),
+                );
+            }
         }
     }
 

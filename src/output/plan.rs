@@ -187,6 +187,10 @@ pub struct PolishSection {
     /// there and the rest of the horizon was solved as one NLP.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub coupled_from: Option<usize>,
+    /// Whether polish held every joint to `robot.joint_speed` (`limms plan
+    /// --joint-speed enforce`; absent in older plans: false).
+    #[serde(default)]
+    pub joint_speed_held: bool,
 }
 
 /// Sizes and timings of the run.

@@ -132,3 +132,48 @@ fn the_unit_mounts_by_its_base_then_latches_the_wall_and_lifts_the_box() {
     assert_eq!(base["knot"].as_u64(), Some(first as u64), "{events:?}");
     assert!(std::path::Path::new(&traj.join("unit0.csv")).exists());
 }
+
+/// `--joint-speed enforce`: polish holds every joint's turn per step to
+/// ω·Δt/1.5, so the plan runs at the motors' 2 rad/s on its own clock: the
+/// export's curve through the knots needs no retiming. The plan still
+/// passes the checker and physics, and still lifts the box into its goal.
+#[test]
+fn with_the_joint_speed_enforced_the_plan_needs_no_retiming() {
+    let dir = temp_dir("hardware-lift-joint-speed");
+    let out = dir.to_str().unwrap();
+    let args = ["plan", "hardware-lift", "--joint-speed", "enforce"];
+    let (code, stdout, stderr) = limms(&[&args[..], &["--out", out, "--quiet"]].concat());
+    assert_eq!(code, 0, "{stdout}{stderr}");
+    let plan_path = dir.join("plan.json");
+    let p = limms::output::read_plan(&plan_path).unwrap();
+    assert!(p.polish.joint_speed_held);
+    assert!(p.check.passed, "{:#?}", p.check.families);
+    crate::simulate::assert_physics_agrees("hardware-lift", &p);
+    let s = &p.scenario;
+    let last = p.steps.last().unwrap();
+    assert_box_inside_goal(s, last.boxes[0].position, "hardware-lift");
+    assert!(last.boxes[0].position[2] - s.boxes[0].start[2] >= 0.15 - 1e-6);
+
+    // Knot to knot within ω/1.5, by the checker's own joint-angle recovery.
+    let ex = p.check.executability.as_ref().expect("executability");
+    let limit = s.robot.joint_speed;
+    for j in &ex.joints {
+        assert!(j.max_speed <= limit / 1.5 + 1e-6, "{j:?}");
+    }
+    // The curve at 50 Hz on the plan's own clock: within ω everywhere.
+    let traj = dir.join("traj");
+    let (code, stdout, stderr) = limms(&[
+        "export",
+        plan_path.to_str().unwrap(),
+        "--rate",
+        "50",
+        "--plan-time",
+        "--out",
+        traj.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{stdout}{stderr}");
+    assert!(
+        stdout.contains("every joint is within the speed limit"),
+        "{stdout}"
+    );
+}

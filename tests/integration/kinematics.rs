@@ -1019,3 +1019,40 @@ fn chained_arm_jacobian_has_full_row_rank() {
         "kinematics + latching rows of a chained arm are dependent"
     );
 }
+
+proptest::proptest! {
+    /// The joint speed rows' cos θ_k and sin θ_k (`joint_cos_sin`, from the
+    /// link vectors polish carries) give the angle the checker recovers
+    /// from the frames, for every joint the vectors carry (2–5; the
+    /// twists next to the latches are gauge-fixed).
+    #[test]
+    fn joint_cos_sin_gives_the_recovered_joint_angle(
+        angles in proptest::array::uniform6(-3.1f64..3.1),
+        yaw in -3.1f64..3.1,
+    ) {
+        use limms::formulation::nlp::joint_cos_sin;
+        use limms::motion::joint_angles::{forward_kinematics, recover_joint_angles, Pose};
+        let robot = limms::scenario::Robot::default();
+        let mut angles = angles;
+        angles[0] = 0.0;
+        angles[5] = 0.0;
+        let (c, s) = (yaw.cos(), yaw.sin());
+        let base = Pose {
+            position: [0.3, -0.2, 0.4],
+            rotation: [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
+        };
+        let frames = forward_kinematics(&robot, &base, &angles);
+        let column = |k: usize, i: usize| std::array::from_fn(|r| frames[k].rotation[r][i]);
+        let x: [V3; LINKS] = std::array::from_fn(|k| column(k, 0));
+        let z: [V3; LINKS] = std::array::from_fn(|k| column(k, 2));
+        let recovered = recover_joint_angles(&robot, &frames).unwrap().angles;
+        for k in 2..LINKS - 1 {
+            let (cos, sin, _) = joint_cos_sin(robot.joint_axes[k - 1], k, &x, &z).unwrap();
+            let err = (sin.atan2(cos) - recovered[k - 1] + std::f64::consts::PI)
+                .rem_euclid(std::f64::consts::TAU)
+                - std::f64::consts::PI;
+            proptest::prop_assert!(err.abs() < 1e-9, "joint {k}: {err}");
+        }
+        proptest::prop_assert!(joint_cos_sin(robot.joint_axes[0], 1, &x, &z).is_none());
+    }
+}

@@ -9,7 +9,7 @@ use limms::formulation::mip::MipFormulation;
 use limms::formulation::BoxMode;
 use limms::model::World;
 use limms::planner::assemble;
-use limms::polish::{default_settings, polish, PolishScope};
+use limms::polish::{default_settings, polish, JointSpeed, PolishScope};
 use limms::scenario::Scenario;
 use limms::solve::highs::Highs;
 use limms::solve::ripopt::Ripopt;
@@ -37,6 +37,7 @@ fn polished_iterate(s: &Scenario, world: &World) -> AdmmOutcome {
                 &Ripopt,
                 &default_settings(),
                 PolishScope::UntilFirstFailure,
+                JointSpeed::Report,
             );
             let clean = p.failed_knot.is_none() && p.coupled_from.is_none();
             if clean {
@@ -72,6 +73,7 @@ fn a_box_held_out_of_the_arms_reach_is_repaired_by_the_coupled_tail() {
         &Ripopt,
         &default_settings(),
         PolishScope::AllKnots,
+        JointSpeed::Report,
     );
     assert_eq!(
         knot_by_knot.failed_knot,
@@ -87,6 +89,7 @@ fn a_box_held_out_of_the_arms_reach_is_repaired_by_the_coupled_tail() {
         &Ripopt,
         &default_settings(),
         PolishScope::UntilFirstFailure,
+        JointSpeed::Report,
     );
     assert_eq!(pol.failed_knot, None, "{:?}", pol.status);
     assert_eq!(pol.coupled_from, Some(k - 2));
