@@ -830,8 +830,8 @@ fn print_summary(p: &Plan) {
             max(|j| j.max_torque),
             e.joint_torque_limit,
             if e.within_limits { "within" } else { "EXCEEDED" },
-            if p.polish.joint_speed_held {
-                "joint speed held by polish, torque not enforced"
+            if p.polish.joint_speed_enforced {
+                "joint speed enforced in polish, torque not"
             } else {
                 "not enforced"
             }

@@ -472,7 +472,7 @@ pub fn assemble(
             violation_after: family_map(&pol.violation_after),
             iterations: pol.iterations,
             coupled_from: pol.coupled_from,
-            joint_speed_held: pol.joint_speed == JointSpeed::Enforce,
+            joint_speed_enforced: pol.joint_speed == JointSpeed::Enforce,
         },
         stats: Stats {
             mip_solver: String::new(),

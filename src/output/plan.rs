@@ -187,10 +187,12 @@ pub struct PolishSection {
     /// there and the rest of the horizon was solved as one NLP.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub coupled_from: Option<usize>,
-    /// Whether polish held every joint to `robot.joint_speed` (`limms plan
-    /// --joint-speed enforce`; absent in older plans: false).
+    /// Whether polish ran with the joint speed limit `robot.joint_speed`
+    /// (`limms plan --joint-speed enforce`; absent in older plans: false).
+    /// Whether the limit holds is the polish status's and the checker's
+    /// executability section's to say.
     #[serde(default)]
-    pub joint_speed_held: bool,
+    pub joint_speed_enforced: bool,
 }
 
 /// Sizes and timings of the run.

@@ -160,7 +160,7 @@ fn envelope(scenario: Scenario, steps: Vec<Step>) -> Plan {
             violation_after: BTreeMap::new(),
             iterations: 0,
             coupled_from: None,
-            joint_speed_held: false,
+            joint_speed_enforced: false,
         },
         stats: Stats {
             mip_solver: String::new(),

@@ -146,7 +146,7 @@ fn with_the_joint_speed_enforced_the_plan_needs_no_retiming() {
     assert_eq!(code, 0, "{stdout}{stderr}");
     let plan_path = dir.join("plan.json");
     let p = limms::output::read_plan(&plan_path).unwrap();
-    assert!(p.polish.joint_speed_held);
+    assert!(p.polish.joint_speed_enforced);
     assert!(p.check.passed, "{:#?}", p.check.families);
     crate::simulate::assert_physics_agrees("hardware-lift", &p);
     let s = &p.scenario;
