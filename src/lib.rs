@@ -27,5 +27,6 @@ pub mod progress;
 pub mod scenario;
 pub mod simulate;
 pub mod solve;
+pub mod sub_knots;
 
 pub use error::{Error, Result};

@@ -189,6 +189,18 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Compute the mid-step sub-knots of a plan written without them (the
+    /// latched ends on their box faces at each step's middle; `limms plan`
+    /// adds them itself), re-check it and write it; prints the
+    /// `contact_path` family before and after. Exit 0 when the plan passes
+    /// the checker, 1 when not.
+    SubKnots {
+        /// plan.json to complete.
+        plan: PathBuf,
+        /// Output file (default: the plan itself).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// Re-verify a plan; exits 0 only if every constraint family holds.
     Check {
         /// plan.json to verify.
@@ -520,6 +532,10 @@ fn main() -> ExitCode {
                 Ok(p) => run_refine(&p, &dir, &gait.settings()),
                 Err(e) => fail(e),
             }
+        }
+        Command::SubKnots { plan, out } => {
+            let out = out.unwrap_or_else(|| plan.clone());
+            run_sub_knots(&plan, &out)
         }
         Command::Check {
             plan,
@@ -984,6 +1000,77 @@ fn print_gait_check(r: &limms::check::gait::GaitCheckReport) {
         "between sub-steps (reported): largest joint step {:.3} rad; a leg blended half-way drifts at most {:.2e} m at its far end",
         r.max_joint_step, r.max_blend_drift
     );
+}
+
+fn run_sub_knots(path: &Path, out: &Path) -> ExitCode {
+    let mut p = match read_well_formed(path) {
+        Ok(p) => p,
+        Err(e) => return fail(e),
+    };
+    let tolerance = if p.check.tolerance > 0.0 {
+        p.check.tolerance
+    } else {
+        1e-6
+    };
+    let contact_path = |r: &limms::output::plan::CheckReport| {
+        r.families
+            .iter()
+            .find(|f| f.family == "contact_path")
+            .map_or("?".to_string(), |f| {
+                format!(
+                    "{:.3e} ({}): {}",
+                    f.max_violation,
+                    if f.passed { "pass" } else { "FAIL" },
+                    f.worst
+                )
+            })
+    };
+    let stray = |r: &limms::output::plan::CheckReport| {
+        r.executability
+            .iter()
+            .flat_map(|e| &e.families)
+            .find(|f| f.family == "contact_stray")
+            .map_or("?".to_string(), |f| f.worst.clone())
+    };
+    let before = limms::check::check_plan(&p, tolerance);
+    println!("contact_path before: {}", contact_path(&before));
+    println!("contact_stray before: {}", stray(&before));
+    let report = match limms::sub_knots::add_sub_knots(&mut p, &limms::polish::default_settings()) {
+        Ok(r) => r,
+        Err(e) => return fail(e),
+    };
+    println!(
+        "sub-knots at steps {:?} ({:.1} s){}",
+        report.added,
+        report.seconds,
+        if report.failed.is_empty() {
+            String::new()
+        } else {
+            format!(
+                "; none at {}",
+                report
+                    .failed
+                    .iter()
+                    .map(|(t, v)| format!("step {t} (NLP violation {v:.1e})"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        }
+    );
+    p.check = limms::check::check_plan(&p, tolerance);
+    println!("contact_path after: {}", contact_path(&p.check));
+    println!("contact_stray after: {}", stray(&p.check));
+    if let Err(e) = limms::output::write_plan(out, &p) {
+        return fail(e);
+    }
+    println!("wrote {}", out.display());
+    if p.check.passed {
+        println!("check passed");
+        ExitCode::SUCCESS
+    } else {
+        println!("check FAILED (max violation {:.3e})", p.check.max_violation);
+        ExitCode::from(exit::CHECK_FAILED)
+    }
 }
 
 fn run_render(path: &Path, out: Option<PathBuf>) -> ExitCode {

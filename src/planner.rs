@@ -164,8 +164,11 @@ fn plan_until(
         // the NLP's rows do).
         let feasible = pol.failed_knot.is_none()
             && pol.max_violation_after() <= settings.check_tolerance
-            && crate::check::check_plan(&assemble(s, o, &pol, None), settings.check_tolerance)
-                .passed;
+            && crate::check::check_plan(
+                &with_sub_knots(assemble(s, o, &pol, None), &settings.polish),
+                settings.check_tolerance,
+            )
+            .passed;
         // A plan that passes beats one that does not, whatever their
         // polish violations (a coupled tail can polish every knot and still
         // fail the checker).
@@ -234,7 +237,9 @@ fn plan_until(
     outcome.mip_seconds = last.mip_seconds;
     outcome.nlp_seconds = last.nlp_seconds;
     outcome.converged = last.converged;
-    let mut plan = assemble(s, &outcome, &pol, stopped_early);
+    let sub_clock = Instant::now();
+    let mut plan = with_sub_knots(assemble(s, &outcome, &pol, stopped_early), &settings.polish);
+    polish_seconds += sub_clock.elapsed().as_secs_f64();
     plan.stats = Stats {
         mip_solver: mip_backend.name().into(),
         nlp_solver: "ripopt".into(),
@@ -252,6 +257,14 @@ fn plan_until(
     };
     plan.check = crate::check::check_plan(&plan, settings.check_tolerance);
     Ok(plan)
+}
+
+/// `plan` with its mid-step sub-knots ([`crate::sub_knots::add_sub_knots`]);
+/// a plan they cannot be computed for (not well formed) is returned as it
+/// is, for the checker to judge.
+fn with_sub_knots(mut plan: Plan, settings: &NlpSettings) -> Plan {
+    let _ = crate::sub_knots::add_sub_knots(&mut plan, settings);
+    plan
 }
 
 /// Whether the MIP of `s` has a feasible point (the first one found within
@@ -353,7 +366,9 @@ fn family_map(v: &[f64]) -> BTreeMap<String, f64> {
         .collect()
 }
 
-fn frames_of(state: &KnotState, l: usize) -> Vec<Frame> {
+/// The 8 frames of unit `l` in a knot state: each link's rotation
+/// [x, z × x, z] from its axes, frame 7 with link 6's.
+pub(crate) fn frames_of(state: &KnotState, l: usize) -> Vec<Frame> {
     (0..crate::model::FRAMES)
         .map(|j| {
             let k = j.min(LINKS - 1);
@@ -443,14 +458,7 @@ pub fn assemble(
                 },
             })
             .collect();
-        steps.push(Step {
-            index: t,
-            time,
-            dt: dt.get(t).copied(),
-            boxes,
-            units,
-            forces,
-        });
+        steps.push(Step::new(t, time, dt.get(t).copied(), boxes, units, forces));
         time += dt.get(t).copied().unwrap_or(0.0);
     }
     Plan {

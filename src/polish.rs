@@ -19,8 +19,7 @@
 use crate::admm::AdmmOutcome;
 use crate::formulation::nlp::{held_end_links, joint_cos_sin, KnotState, NlpBuilder};
 use crate::formulation::{BoxMode, Family, StepModes, UnitMode};
-use crate::model::World;
-use crate::model::LINKS;
+use crate::model::{World, LINKS};
 use crate::scenario::Scenario;
 use crate::solve::{CompiledNlp, GiveUp, NlpBackend, NlpModel, NlpSettings, NlpStatus};
 
@@ -69,7 +68,7 @@ impl PolishOutcome {
 /// Largest violation a polished knot may keep: ten times inside the
 /// checker's 1e-6. (At 1e-8, wide-truck's knot 2 failed at 1.16e-8 after
 /// two restarts, ripopt stopping `Acceptable` each time.)
-const TOLERANCE: f64 = 1e-7;
+pub(crate) const TOLERANCE: f64 = 1e-7;
 
 /// A knot attempt that ends this close to feasible is restarted from its own
 /// result before the next kind of attempt. (At 1e-4, heavy-box's knots that
@@ -218,6 +217,83 @@ fn track_pose(nb: &mut NlpBuilder, k: usize, target: &KnotState) {
         for (j, p) in pts.iter().enumerate() {
             for c in 0..3 {
                 nb.track(p[c], target.points[l][j][c], 1.0);
+            }
+        }
+    }
+}
+
+/// Solves one sub-knot (the middle of a step, `crate::sub_knots`) with the
+/// per-knot NLP of knot `t`: `modes` are the latches that hold over the
+/// step, with no contact force (every box latch in `modes.opening`), the
+/// boxes are held at `start`'s positions (their mid-step path points), and
+/// the joint points, link axes and bend axes track `start`'s (the warm
+/// start). A near miss is
+/// restarted warm from where it stopped, as a polished knot is, while it
+/// improves (a warm restart that does not is repeated cold). Returns the best state and its largest violation.
+pub fn solve_sub_knot(
+    s: &Scenario,
+    world: &World,
+    t: usize,
+    modes: &StepModes,
+    start: &KnotState,
+    backend: &dyn NlpBackend,
+    settings: &NlpSettings,
+) -> (KnotState, f64) {
+    let mut from = start.clone();
+    let mut warm = false;
+    let mut best: Option<(f64, KnotState)> = None;
+    for _ in 0..=MAX_RESTARTS {
+        let mut nb = NlpBuilder::new(s, world);
+        nb.friction_pyramid = true;
+        let k = nb.add_knot(t, modes, &from);
+        nb.hold_box_and_forces(k, start);
+        track_pose(&mut nb, k, start);
+        track_rotations(&mut nb, k, start);
+        let kv = nb.knots[k].clone();
+        nb.add_proximal();
+        let compiled = CompiledNlp::new(&nb.model);
+        let run = NlpSettings {
+            warm_start: warm,
+            ..settings.clone()
+        };
+        let sol = backend.solve(&compiled, &run);
+        let worst = violations(&nb.model, &sol.x)
+            .into_iter()
+            .fold(0.0, f64::max);
+        let st = kv.read(&sol.x);
+        let improved = best.as_ref().is_none_or(|b| worst < b.0);
+        if improved {
+            best = Some((worst, st.clone()));
+        }
+        if worst <= TOLERANCE || worst > REFINE_BELOW {
+            break;
+        }
+        if improved {
+            from = st;
+            warm = true;
+        } else if warm {
+            // A warm restart that did not improve is repeated cold.
+            from = best.as_ref().expect("set").1.clone();
+            warm = false;
+        } else {
+            break;
+        }
+    }
+    let (worst, st) = best.expect("at least one attempt");
+    (st, worst)
+}
+
+/// Adds Σ ‖x − x_target‖² + ‖z − z_target‖² over every link axis and bend
+/// axis of knot `k` to the objective: the joint angles stay near the
+/// target's (a unit whose bend axes all turn to −z has the same points but
+/// the opposite bend angles and twists of π).
+fn track_rotations(nb: &mut NlpBuilder, k: usize, target: &KnotState) {
+    let kv = nb.knots[k].clone();
+    for l in 0..kv.axes.len() {
+        for j in 0..LINKS {
+            for c in 0..3 {
+                nb.track(kv.axes[l][j][c], target.axes[l][j][c], 1.0);
+                nb.track(kv.bends[l][j][c], target.bends[l][j][c], 1.0);
             }
         }
     }

@@ -1,6 +1,8 @@
 //! The `executability` section: joint speeds between knots and static joint
 //! torques against the robot's limits (`src/motion/limits.rs` has the
-//! equations). Reported per unit and joint; not counted in `passed`.
+//! equations), reported per unit and joint, and the stray of latched ends
+//! from their box faces between knots (`contact_stray`,
+//! [`super::contact_path`]); not counted in `passed`.
 
 use super::v3::g;
 use super::Acc;
@@ -8,7 +10,7 @@ use crate::motion::{joint_speeds, joint_torques, plan_motions, JOINTS};
 use crate::output::plan::{ExecutabilityReport, JointExtremes, Plan};
 
 /// Names of the executability families, in report order.
-pub const EXECUTABILITY_FAMILIES: [&str; 2] = ["joint_speed", "joint_torque"];
+pub const EXECUTABILITY_FAMILIES: [&str; 3] = ["joint_speed", "joint_torque", "contact_stray"];
 
 fn nan_as_inf(v: f64) -> f64 {
     if v.is_nan() {
@@ -89,7 +91,11 @@ pub fn executability(plan: &Plan, tolerance: f64) -> Option<ExecutabilityReport>
             joints.push(e);
         }
     }
-    let families = vec![speed.finish(tolerance), torque.finish(tolerance)];
+    let families = vec![
+        speed.finish(tolerance),
+        torque.finish(tolerance),
+        super::contact_path::contact_stray(plan, tolerance),
+    ];
     Some(ExecutabilityReport {
         within_limits: families.iter().all(|f| f.passed),
         joint_speed_limit: w_lim,

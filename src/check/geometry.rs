@@ -96,135 +96,170 @@ pub(crate) fn initial(ctx: &Ctx, acc: &mut Acc) {
 }
 
 pub(crate) fn kinematics(ctx: &Ctx, acc: &mut Acc) {
-    let axes = &ctx.s.robot.joint_axes;
     for t in 0..ctx.steps().len() {
         for l in 0..ctx.steps()[t].units.len() {
             let Some(fr) = ctx.frames(t, l) else { continue };
-            let at = |what: String| format!("knot {t}, unit {l}, {what}");
-            for (j, f) in fr.iter().enumerate() {
-                let e = orthonormality_error(&f.rotation);
-                acc.add(e, || {
-                    at(format!(
-                        "frame {j}: rotation not orthonormal (|RᵀR − I| = {})",
-                        g(e)
-                    ))
-                });
-                let d = det(&f.rotation);
-                acc.add((d - 1.0).abs(), || {
-                    at(format!("frame {j}: det R = {} (must be +1)", g(d)))
-                });
-            }
-            for j in 0..LINKS {
-                let Some(len) = ctx.link(j) else { continue };
-                let v = sub(fr[j + 1].position, fr[j].position);
-                let n = norm(v);
-                acc.add((n - len).abs(), || {
-                    at(format!("link {j}: length {} vs {}", g(n), g(len)))
-                });
-                let x = col(&fr[j].rotation, 0);
-                let e = norm(sub(v, scale(x, len)));
-                acc.add(e, || {
-                    at(format!(
-                        "link {j}: p[{}] − p[{j}] = {} vs ℓ·x = {} (off by {})",
-                        j + 1,
-                        gv(v),
-                        gv(scale(x, len)),
-                        g(e)
-                    ))
-                });
-            }
-            for k in 1..LINKS {
-                let Some(axis) = axes.get(k - 1) else {
-                    continue;
-                };
-                let (a, b) = (&fr[k - 1].rotation, &fr[k].rotation);
-                let (c, which) = match axis {
-                    JointAxis::Twist => (0, "twist: link axes x"),
-                    JointAxis::Bend => (2, "bend: bend axes z"),
-                };
-                let e = norm(sub(col(a, c), col(b, c)));
-                acc.add(e, || {
-                    at(format!(
-                        "joint {k} ({which} of frames {} and {k} differ by {})",
-                        k - 1,
-                        g(e)
-                    ))
-                });
-            }
-            let e = max_abs_diff(&fr[FRAMES - 1].rotation, &fr[FRAMES - 2].rotation);
-            acc.add(e, || {
-                at(format!("frame 7 rotation differs from frame 6 by {}", g(e)))
-            });
+            unit_kinematics(ctx, fr, acc, &|what| format!("knot {t}, unit {l}, {what}"));
         }
     }
 }
 
-pub(crate) fn latching(ctx: &Ctx, acc: &mut Acc) {
+/// The `kinematics` family of one unit's 8 frames `fr`: orthonormal
+/// rotations with det +1, link vectors ℓ_j·x_j, shared joint axes, frame 7
+/// as frame 6; `at` prefixes each message with where the frames are.
+pub(crate) fn unit_kinematics(
+    ctx: &Ctx,
+    fr: &[Frame],
+    acc: &mut Acc,
+    at: &dyn Fn(String) -> String,
+) {
+    let axes = &ctx.s.robot.joint_axes;
+    for (j, f) in fr.iter().enumerate() {
+        let e = orthonormality_error(&f.rotation);
+        acc.add(e, || {
+            at(format!(
+                "frame {j}: rotation not orthonormal (|RᵀR − I| = {})",
+                g(e)
+            ))
+        });
+        let d = det(&f.rotation);
+        acc.add((d - 1.0).abs(), || {
+            at(format!("frame {j}: det R = {} (must be +1)", g(d)))
+        });
+    }
+    for j in 0..LINKS {
+        let Some(len) = ctx.link(j) else { continue };
+        let v = sub(fr[j + 1].position, fr[j].position);
+        let n = norm(v);
+        acc.add((n - len).abs(), || {
+            at(format!("link {j}: length {} vs {}", g(n), g(len)))
+        });
+        let x = col(&fr[j].rotation, 0);
+        let e = norm(sub(v, scale(x, len)));
+        acc.add(e, || {
+            at(format!(
+                "link {j}: p[{}] − p[{j}] = {} vs ℓ·x = {} (off by {})",
+                j + 1,
+                gv(v),
+                gv(scale(x, len)),
+                g(e)
+            ))
+        });
+    }
+    for k in 1..LINKS {
+        let Some(axis) = axes.get(k - 1) else {
+            continue;
+        };
+        let (a, b) = (&fr[k - 1].rotation, &fr[k].rotation);
+        let (c, which) = match axis {
+            JointAxis::Twist => (0, "twist: link axes x"),
+            JointAxis::Bend => (2, "bend: bend axes z"),
+        };
+        let e = norm(sub(col(a, c), col(b, c)));
+        acc.add(e, || {
+            at(format!(
+                "joint {k} ({which} of frames {} and {k} differ by {})",
+                k - 1,
+                g(e)
+            ))
+        });
+    }
+    let e = max_abs_diff(&fr[FRAMES - 1].rotation, &fr[FRAMES - 2].rotation);
+    acc.add(e, || {
+        at(format!("frame 7 rotation differs from frame 6 by {}", g(e)))
+    });
+}
+
+/// Where a latch target holds an end: (position, the end's outward
+/// direction there, the target's name), with box `b`'s centre from
+/// `box_centre` and unit `m`'s frames from `frames_of`; `None` when an
+/// index is out of range or the state is missing.
+pub(crate) fn latch_target<'a>(
+    ctx: &Ctx,
+    to: &Target,
+    box_centre: &dyn Fn(usize) -> Option<V3>,
+    frames_of: &dyn Fn(usize) -> Option<&'a [Frame]>,
+) -> Option<(V3, V3, String)> {
     let s = ctx.s;
+    match *to {
+        Target::WallAnchor { anchor } => {
+            let a = s.anchors.get(anchor)?;
+            Some((
+                a.position,
+                neg(unit(a.normal)),
+                format!("wall anchor {}", a.name),
+            ))
+        }
+        Target::BoxAnchor {
+            box_index, face, ..
+        } => {
+            let (centre, spec) = (box_centre(box_index)?, s.boxes.get(box_index)?);
+            if face >= FACE_NORMALS.len() {
+                return None;
+            }
+            Some((
+                add(centre, face_offset(spec.size, face)),
+                neg(FACE_NORMALS[face]),
+                format!("box {box_index} face {}", FACE_NAMES[face]),
+            ))
+        }
+        Target::Unit { unit: m, end: f } => {
+            let fm = frames_of(m)?;
+            let fe = End::from(f);
+            Some((
+                end_position(fm, fe),
+                neg(outward(fm, fe)),
+                format!("unit {m} {} end", fe.name()),
+            ))
+        }
+    }
+}
+
+/// The `latching` family of one end: its position at the target and its
+/// outward direction along the target's (`latch_target`); `at` prefixes
+/// each message.
+pub(crate) fn latch_errors(
+    fr: &[Frame],
+    end: End,
+    (target, dir, name): (V3, V3, String),
+    acc: &mut Acc,
+    at: &dyn Fn(String) -> String,
+) {
+    let p = end_position(fr, end);
+    let out = outward(fr, end);
+    let e = dist(p, target);
+    acc.add(e, || {
+        at(format!(
+            "position {} vs {name} at {} ({} m apart)",
+            gv(p),
+            gv(target),
+            g(e)
+        ))
+    });
+    let e = dist(out, dir);
+    acc.add(e, || {
+        at(format!(
+            "outward direction {} vs {} for {name}",
+            gv(out),
+            gv(dir)
+        ))
+    });
+}
+
+pub(crate) fn latching(ctx: &Ctx, acc: &mut Acc) {
     for t in 0..ctx.steps().len() {
         for l in 0..ctx.steps()[t].units.len() {
             let Some(fr) = ctx.frames(t, l) else { continue };
             let Some(u) = ctx.unit(t, l) else { continue };
+            let centre = |b: usize| ctx.box_state(t, b).map(|bs| bs.position);
+            let frames = |m: usize| ctx.frames(t, m);
             for c in &u.connections {
                 let end = End::from(c.end);
-                let p = end_position(fr, end);
-                let out = outward(fr, end);
-                let at = |what: String| format!("knot {t}, unit {l}, {} end: {what}", end.name());
-                let (target, dir, name): (V3, V3, String) = match c.to {
-                    Target::WallAnchor { anchor } => {
-                        let Some(a) = s.anchors.get(anchor) else {
-                            continue;
-                        };
-                        (
-                            a.position,
-                            neg(unit(a.normal)),
-                            format!("wall anchor {}", a.name),
-                        )
-                    }
-                    Target::BoxAnchor {
-                        box_index, face, ..
-                    } => {
-                        let (Some(bs), Some(spec)) =
-                            (ctx.box_state(t, box_index), s.boxes.get(box_index))
-                        else {
-                            continue;
-                        };
-                        if face >= FACE_NORMALS.len() {
-                            continue;
-                        }
-                        (
-                            add(bs.position, face_offset(spec.size, face)),
-                            neg(FACE_NORMALS[face]),
-                            format!("box {box_index} face {}", FACE_NAMES[face]),
-                        )
-                    }
-                    Target::Unit { unit: m, end: f } => {
-                        let Some(fm) = ctx.frames(t, m) else { continue };
-                        let fe = End::from(f);
-                        (
-                            end_position(fm, fe),
-                            neg(outward(fm, fe)),
-                            format!("unit {m} {} end", fe.name()),
-                        )
-                    }
+                let Some(target) = latch_target(ctx, &c.to, &centre, &frames) else {
+                    continue;
                 };
-                let e = dist(p, target);
-                acc.add(e, || {
-                    at(format!(
-                        "position {} vs {name} at {} ({} m apart)",
-                        gv(p),
-                        gv(target),
-                        g(e)
-                    ))
-                });
-                let e = dist(out, dir);
-                acc.add(e, || {
-                    at(format!(
-                        "outward direction {} vs {} for {name}",
-                        gv(out),
-                        gv(dir)
-                    ))
-                });
+                let at = |what: String| format!("knot {t}, unit {l}, {} end: {what}", end.name());
+                latch_errors(fr, end, target, acc, &at);
             }
         }
     }
@@ -232,7 +267,7 @@ pub(crate) fn latching(ctx: &Ctx, acc: &mut Acc) {
 
 /// min over ground regions of max(containment violation, |z − floor|) of `pts`,
 /// whose lowest point is `bottom`.
-fn floor_gap(ctx: &Ctx, pts: &[V3], bottom: f64) -> Option<(f64, usize)> {
+pub(crate) fn floor_gap(ctx: &Ctx, pts: &[V3], bottom: f64) -> Option<(f64, usize)> {
     let mut best: Option<(f64, usize)> = None;
     for (r, (poly, floor)) in ctx.regions.iter().zip(&ctx.floors).enumerate() {
         let (Some(poly), Some(floor)) = (poly, floor) else {

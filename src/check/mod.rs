@@ -6,7 +6,7 @@
 //! report order (see docs/plan-format.md for the exact equations):
 //! `structure`, `logic`, `initial`, `kinematics`, `latching`, `regions`,
 //! `collision`, `forces`, `moments`, `dynamics`, `landing`, `path`,
-//! `speed`, `goal`, `rest`.
+//! `contact_path`, `speed`, `goal`, `rest`.
 //!
 //! A separate `executability` section (`joint_speed`, `joint_torque`)
 //! reports the joint-level limits per unit and joint; it does not count
@@ -18,6 +18,7 @@
 //! indices) is reported as an infinite violation of `structure`, and the other
 //! families skip what they cannot read.
 
+mod contact_path;
 mod executability;
 pub mod gait;
 mod geometry;
@@ -27,6 +28,7 @@ mod separation;
 mod structure;
 pub(crate) mod v3;
 
+pub use contact_path::{largest_stray, STRAY_SAMPLES, STRAY_TOLERANCE};
 pub use executability::{executability, EXECUTABILITY_FAMILIES};
 pub use separation::overlap_depth;
 
@@ -36,7 +38,7 @@ use crate::output::plan::{BoxState, CheckReport, FamilyCheck, Frame, Plan, Step,
 use crate::scenario::{RegionKind, Scenario};
 
 /// Names of the families, in report order.
-pub const FAMILIES: [&str; 15] = [
+pub const FAMILIES: [&str; 16] = [
     "structure",
     "logic",
     "initial",
@@ -49,6 +51,7 @@ pub const FAMILIES: [&str; 15] = [
     "dynamics",
     "landing",
     "path",
+    "contact_path",
     "speed",
     "goal",
     "rest",
@@ -85,6 +88,7 @@ pub fn check_plan(plan: &Plan, tolerance: f64) -> CheckReport {
     families.push(run("dynamics", false, &physics::dynamics));
     families.push(run("landing", false, &physics::landing));
     families.push(run("path", false, &physics::path));
+    families.push(run("contact_path", false, &contact_path::sub_knots));
     families.push(run("speed", false, &|c: &Ctx, a: &mut Acc| {
         geometry::speed(c, a);
         physics::box_speed(c, a);
@@ -141,6 +145,19 @@ pub fn step_durations(plan: &Plan) -> Vec<f64> {
     (0..plan.steps.len().saturating_sub(1))
         .map(|t| ctx.dt(t))
         .collect()
+}
+
+/// The centre of box `b` at fraction `u` ∈ [0, 1] of step t → t+1, on the
+/// path the `path` family checks: under the step's constant acceleration,
+/// the quadratic Bézier curve with control points p[t], p[t] + v[t]·Δt/2
+/// and p[t+1] (`None` past the last step or without such a box).
+pub fn box_path_point(plan: &Plan, t: usize, b: usize, u: f64) -> Option<[f64; 3]> {
+    let ctx = Ctx::new(plan);
+    if t + 1 >= plan.steps.len() {
+        return None;
+    }
+    let now = ctx.box_state(t, b)?;
+    (b < ctx.box_count()).then(|| physics::path_point(&ctx, t, b, now, u))
 }
 
 /// `Ok` when a plan is well-formed enough to be rendered or exported (its

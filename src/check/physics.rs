@@ -341,7 +341,7 @@ pub(crate) const PATH_SAMPLES: usize = 32;
 
 /// The centre of box `b` at fraction `u` ∈ [0, 1] of step t → t+1: under the
 /// step's constant acceleration a = (v⁻ − v)/Δt, p + v·τ + ½·a·τ² at τ = u·Δt.
-fn path_point(ctx: &Ctx, t: usize, b: usize, now: &BoxState, u: f64) -> V3 {
+pub(crate) fn path_point(ctx: &Ctx, t: usize, b: usize, now: &BoxState, u: f64) -> V3 {
     let dt = ctx.dt(t);
     let v_minus = arrival_velocity(ctx, t, b, now);
     let tau = u * dt;

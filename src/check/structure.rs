@@ -112,6 +112,38 @@ pub(crate) fn structure(ctx: &Ctx, acc: &mut Acc) {
                 }
             }
         }
+        if let Some(sub) = &step.sub_knot {
+            acc.rule_inf(t + 1 >= plan.steps.len(), || {
+                format!("knot {t}: a sub-knot at the last knot (no step follows)")
+            });
+            for (i, su) in sub.units.iter().enumerate() {
+                acc.rule_inf(su.unit >= nu, || {
+                    format!(
+                        "knot {t}, sub-knot entry {i}: no such unit {} of {nu}",
+                        su.unit
+                    )
+                });
+                acc.rule_inf(sub.units[..i].iter().any(|o| o.unit == su.unit), || {
+                    format!("knot {t}, sub-knot: unit {} listed twice", su.unit)
+                });
+                acc.rule_inf(su.frames.len() != FRAMES, || {
+                    format!(
+                        "knot {t}, sub-knot, unit {}: {} frames (expected {FRAMES})",
+                        su.unit,
+                        su.frames.len()
+                    )
+                });
+                for (j, f) in su.frames.iter().enumerate() {
+                    let ok = finite(f.position) && f.rotation.iter().all(|r| finite(*r));
+                    acc.rule_inf(!ok, || {
+                        format!(
+                            "knot {t}, sub-knot, unit {}, frame {j}: number not finite",
+                            su.unit
+                        )
+                    });
+                }
+            }
+        }
         for (k, f) in step.forces.iter().enumerate() {
             let bad = if f.box_index >= nb {
                 Some(format!("box {} of {nb}", f.box_index))

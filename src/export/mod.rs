@@ -21,7 +21,7 @@ use std::path::{Path, PathBuf};
 use crate::check::v3::V3;
 use crate::motion::joint_angles::joint_axis;
 use crate::motion::rotation::{axis_of, IDENTITY};
-use crate::motion::{plan_motions, write_trajectory, Timing, Trajectory};
+use crate::motion::{plan_motions_with_sub_knots, write_trajectory, Timing, Trajectory};
 use crate::output::plan::Plan;
 use crate::output::write_atomic;
 use crate::scenario::Robot;
@@ -74,7 +74,7 @@ pub fn export_with_gait(
         .map(|(rate, _)| {
             let motions = match gait {
                 Some(g) => crate::gait::motion::motions_with_gait(plan, g)?,
-                None => plan_motions(plan)?,
+                None => plan_motions_with_sub_knots(plan)?,
             };
             Trajectory::from_motions_with_timing(plan, &motions, rate, request.timing)
         })

@@ -8,7 +8,7 @@
 
 use super::Gait;
 use crate::check::gait::check_gait;
-use crate::motion::{plan_motions, Pose, Timing, Trajectory, UnitMotion};
+use crate::motion::{plan_motions_with_sub_knots, Pose, Timing, Trajectory, UnitMotion};
 use crate::output::plan::Plan;
 use crate::{Error, Result};
 
@@ -28,13 +28,14 @@ pub fn require_readable(plan: &Plan, gait: &Gait, origin: &str) -> Result<()> {
     }
 }
 
-/// Every unit's [`UnitMotion`] (`motion::plan_motions`), with each leg's
+/// Every unit's [`UnitMotion`] through the plan's sub-knots
+/// (`motion::plan_motions_with_sub_knots`), with each leg's
 /// knots of every segment replaced by the segment's sub-steps (base frame at
 /// the gait's point 0, the gait's angles). The gait must be readable
 /// ([`require_readable`]).
 pub fn motions_with_gait(plan: &Plan, gait: &Gait) -> Result<Vec<UnitMotion>> {
     require_readable(plan, gait, "gait")?;
-    let mut motions = plan_motions(plan)?;
+    let mut motions = plan_motions_with_sub_knots(plan)?;
     for seg in &gait.segments {
         let (ta, tb) = (
             plan.steps[seg.first_knot].time,

@@ -10,10 +10,12 @@
 //! Positions follow the links: p_{j+1} = p_j + ℓ_j·x_j, and the tip latch
 //! frame carries link 6's orientation, R₇ = R₆ (docs/plan-format.md).
 
+use std::borrow::Cow;
+
 use crate::check::v3::{add, dist, max_abs_diff, scale, V3};
 use crate::formulation::Target;
 use crate::model::{joint_is_twist, End, FRAMES, LINKS};
-use crate::output::plan::{Frame, Plan, UnitState};
+use crate::output::plan::{held_connections, Frame, Plan, UnitState};
 use crate::scenario::Robot;
 use crate::{Error, Result};
 
@@ -175,29 +177,80 @@ fn fixed_latch(unit: &UnitState, end: End) -> Option<&Target> {
 /// of frames 1…5 are the plan's; those of the end links differ from the
 /// plan's by a rotation about their own x axis only.
 pub fn unit_motion(plan: &Plan, l: usize) -> Result<UnitMotion> {
-    let robot = &plan.scenario.robot;
-    check_robot_shape(robot)?;
-    let twist_base = joint_is_twist(robot, 1);
-    let twist_tip = joint_is_twist(robot, JOINTS);
-    let mut motion = UnitMotion {
-        unit: l,
-        times: Vec::with_capacity(plan.steps.len()),
-        angles: Vec::with_capacity(plan.steps.len()),
-        base: Vec::with_capacity(plan.steps.len()),
-        residual: 0.0,
-    };
-    let mut tip_rot: Option<M3> = None;
+    let poses = plan
+        .steps
+        .iter()
+        .enumerate()
+        .map(|(t, step)| {
+            step.units
+                .get(l)
+                .map(|u| (step.time, Cow::Borrowed(u)))
+                .ok_or_else(|| Error::Plan(format!("knot {t} has no unit {l}")))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    motion_through(&plan.scenario.robot, l, &poses)
+}
+
+/// The time of the sub-knot of step t → t+1: the step's middle.
+pub fn sub_knot_time(plan: &Plan, t: usize) -> Option<f64> {
+    let (a, b) = (plan.steps.get(t)?, plan.steps.get(t + 1)?);
+    Some(0.5 * (a.time + b.time))
+}
+
+/// [`unit_motion`] through the plan's sub-knots too: after knot t, the
+/// sub-knot of step t → t+1 where it places unit `l`, at the step's middle
+/// ([`sub_knot_time`]), with the connections that hold over the step
+/// (`output::plan::held_connections`), so its latched ends keep their
+/// gauge. This is the motion `limms export --rate` interpolates.
+pub fn unit_motion_with_sub_knots(plan: &Plan, l: usize) -> Result<UnitMotion> {
+    let mut poses = Vec::with_capacity(2 * plan.steps.len());
     for (t, step) in plan.steps.iter().enumerate() {
         let unit = step
             .units
             .get(l)
             .ok_or_else(|| Error::Plan(format!("knot {t} has no unit {l}")))?;
+        poses.push((step.time, Cow::Borrowed(unit)));
+        let sub = step.sub_knot.as_ref().and_then(|k| k.frames(l));
+        let next = plan.steps.get(t + 1).and_then(|n| n.units.get(l));
+        if let (Some(frames), Some(next), Some(time)) = (sub, next, sub_knot_time(plan, t)) {
+            let mid = UnitState {
+                mode: unit.mode,
+                frames: frames.to_vec(),
+                connections: held_connections(unit, next).into_iter().cloned().collect(),
+                ground_contact: Vec::new(),
+            };
+            poses.push((time, Cow::Owned(mid)));
+        }
+    }
+    motion_through(&plan.scenario.robot, l, &poses)
+}
+
+/// The motion of unit `l` through `poses` (time, state), in the latch
+/// gauge of [`unit_motion`].
+fn motion_through(
+    robot: &Robot,
+    l: usize,
+    poses: &[(f64, Cow<'_, UnitState>)],
+) -> Result<UnitMotion> {
+    check_robot_shape(robot)?;
+    let twist_base = joint_is_twist(robot, 1);
+    let twist_tip = joint_is_twist(robot, JOINTS);
+    let mut motion = UnitMotion {
+        unit: l,
+        times: Vec::with_capacity(poses.len()),
+        angles: Vec::with_capacity(poses.len()),
+        base: Vec::with_capacity(poses.len()),
+        residual: 0.0,
+    };
+    let mut tip_rot: Option<M3> = None;
+    for (t, (time, unit)) in poses.iter().enumerate() {
+        let unit: &UnitState = unit;
         let fr = &unit.frames;
         let knot = recover_joint_angles(robot, fr)?;
         motion.residual = motion.residual.max(knot.residual);
         let mut th = knot.angles;
         let mut base_rot = fr[0].rotation;
-        let prev = (t > 0).then(|| (&plan.steps[t - 1].units[l], motion.angles[t - 1]));
+        let prev = (t > 0).then(|| (&*poses[t - 1].1, motion.angles[t - 1]));
         let held = |end: End| match prev {
             Some((p, _)) => {
                 let now = fixed_latch(unit, end);
@@ -227,7 +280,7 @@ pub fn unit_motion(plan: &Plan, l: usize) -> Result<UnitMotion> {
             }
         }
         tip_rot = Some(mul(&fr[5].rotation, &about(Axis::X, th[JOINTS - 1])));
-        motion.times.push(step.time);
+        motion.times.push(*time);
         motion.angles.push(th);
         motion.base.push(Pose {
             position: fr[0].position,
@@ -241,5 +294,12 @@ pub fn unit_motion(plan: &Plan, l: usize) -> Result<UnitMotion> {
 pub fn plan_motions(plan: &Plan) -> Result<Vec<UnitMotion>> {
     (0..plan.scenario.units.count)
         .map(|l| unit_motion(plan, l))
+        .collect()
+}
+
+/// [`unit_motion_with_sub_knots`] of every unit of a plan.
+pub fn plan_motions_with_sub_knots(plan: &Plan) -> Result<Vec<UnitMotion>> {
+    (0..plan.scenario.units.count)
+        .map(|l| unit_motion_with_sub_knots(plan, l))
         .collect()
 }

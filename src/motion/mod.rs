@@ -20,8 +20,9 @@ pub mod rotation;
 pub mod trajectory;
 
 pub use joint_angles::{
-    forward_kinematics, plan_motions, recover_joint_angles, unit_motion, Angles, KnotAngles, Pose,
-    UnitMotion, JOINTS,
+    forward_kinematics, plan_motions, plan_motions_with_sub_knots, recover_joint_angles,
+    sub_knot_time, unit_motion, unit_motion_with_sub_knots, Angles, KnotAngles, Pose, UnitMotion,
+    JOINTS,
 };
 pub use limits::{joint_speeds, joint_torques, supports, Support, SupportKind};
 pub use retiming::{Clock, Timing};

@@ -27,15 +27,17 @@ use serde::Serialize;
 use crate::check::v3::{g, V3};
 use crate::formulation::{ContactKind, EndName, Target};
 use crate::model::{End, FACE_NAMES};
-use crate::output::plan::{Plan, UnitState};
+use crate::output::plan::{Frame, Plan, UnitState};
 use crate::output::write_atomic;
 use crate::scenario::JointAxis;
 use crate::{Error, Result};
 
-use super::joint_angles::{plan_motions, Angles, UnitMotion, JOINTS};
+use super::joint_angles::{
+    forward_kinematics, plan_motions_with_sub_knots, Angles, Pose, UnitMotion, JOINTS,
+};
 use super::limits::joint_speeds;
 use super::retiming::{joint_curves, Clock, KeptInterval, RetimingReport, Timing};
-use super::rotation::{quaternion, same_hemisphere, slerp};
+use super::rotation::{from_quaternion, quaternion, same_hemisphere, slerp};
 
 /// Largest sample rate accepted, Hz.
 pub const MAX_RATE: f64 = 10_000.0;
@@ -507,7 +509,12 @@ impl Trajectory {
             plan.steps.last().map_or(0.0, |s| s.time) - plan.steps.first().map_or(0.0, |s| s.time);
         validate_rate(rate, plan_duration)?;
         check_knot_times(plan)?;
-        Trajectory::from_motions_with_timing(plan, &plan_motions(plan)?, rate, timing)
+        Trajectory::from_motions_with_timing(
+            plan,
+            &plan_motions_with_sub_knots(plan)?,
+            rate,
+            timing,
+        )
     }
 
     /// Samples the given joint-space motions on the plan's clock
@@ -582,6 +589,24 @@ impl Trajectory {
     pub fn sample_at(&self, index: usize, time: f64) -> Option<Sample> {
         let u = self.units.get(index)?;
         Some(UnitCurves::new(&u.motion).sample(time, self.clock.plan_time_at(time)))
+    }
+
+    /// The 8 frames of `self.units[index]` at trajectory time `time`: the
+    /// forward kinematics of the interpolated joint angles from the
+    /// interpolated base pose ([`Trajectory::sample_at`]), or `None`
+    /// without such a unit.
+    pub fn frames_at(
+        &self,
+        robot: &crate::scenario::Robot,
+        index: usize,
+        time: f64,
+    ) -> Option<Vec<Frame>> {
+        let s = self.sample_at(index, time)?;
+        let base = Pose {
+            position: s.base_position,
+            rotation: from_quaternion(s.base_quaternion),
+        };
+        Some(forward_kinematics(robot, &base, &s.angles))
     }
 
     /// The kept intervals that are over the limit (retimed only).

@@ -76,6 +76,79 @@ pub struct Step {
     pub units: Vec<UnitState>,
     /// Contact forces acting on boxes during the step that starts here.
     pub forces: Vec<ContactForce>,
+    /// The mid-step sub-knot of the step that starts here: the frames, at
+    /// the step's middle, of the units that follow a box between the two
+    /// knots (absent in older plans, at the last knot, and in steps where
+    /// no end stays latched to a box face).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sub_knot: Option<SubKnot>,
+}
+
+impl Step {
+    /// A knot without a sub-knot.
+    pub fn new(
+        index: usize,
+        time: f64,
+        dt: Option<f64>,
+        boxes: Vec<BoxState>,
+        units: Vec<UnitState>,
+        forces: Vec<ContactForce>,
+    ) -> Step {
+        Step {
+            index,
+            time,
+            dt,
+            boxes,
+            units,
+            forces,
+            sub_knot: None,
+        }
+    }
+}
+
+/// The middle of step t → t+1, at time (time[t] + time[t+1]) / 2: the
+/// frames of every unit with an end latched to the same box face at both
+/// knots, and of every unit chained to one, with the latched end on the
+/// face at the box's mid-step position (docs/plan-format.md).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SubKnot {
+    /// One entry per unit the sub-knot places, in increasing unit order.
+    pub units: Vec<SubKnotUnit>,
+}
+
+impl SubKnot {
+    /// The frames of unit `l` at the sub-knot, if it places that unit.
+    pub fn frames(&self, l: usize) -> Option<&[Frame]> {
+        self.units
+            .iter()
+            .find(|u| u.unit == l)
+            .map(|u| &u.frames[..])
+    }
+}
+
+/// One unit's frames at a sub-knot.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SubKnotUnit {
+    /// Unit index l.
+    pub unit: usize,
+    /// The 8 frames, as in [`UnitState::frames`].
+    pub frames: Vec<Frame>,
+}
+
+/// The connections of a unit that hold over a whole step: those of `now`
+/// (knot t) whose end is latched to the same target at `next` (knot t+1; a
+/// mount that becomes an arm on the same face counts as the same latch).
+pub fn held_connections<'a>(now: &'a UnitState, next: &UnitState) -> Vec<&'a Connection> {
+    now.connections
+        .iter()
+        .filter(|c| {
+            next.connections
+                .iter()
+                .any(|d| d.end == c.end && d.to.same_latch(&c.to))
+        })
+        .collect()
 }
 
 /// A box at one knot.

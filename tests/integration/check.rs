@@ -253,6 +253,7 @@ fn knot0() -> Step {
         boxes: vec![box_at(BOX_START, BoxMode::Stable)],
         units: vec![free_unit(straight([0.1, -0.5, 0.0], X, Z))],
         forces: Vec::new(),
+        sub_knot: None,
     }
 }
 
@@ -264,6 +265,7 @@ fn knot_held(index: usize, dt: Option<f64>) -> Step {
         boxes: vec![box_at(BOX_START, BoxMode::Manipulated)],
         units: vec![arm_unit()],
         forces: vec![arm_force([0.0, 0.0, MG])],
+        sub_knot: None,
     }
 }
 
@@ -348,6 +350,7 @@ fn fixture_passes_every_family_in_order() {
             "dynamics",
             "landing",
             "path",
+            "contact_path",
             "speed",
             "goal",
             "rest"
@@ -1111,6 +1114,7 @@ fn plan_tilted(base: V3) -> Plan {
         boxes: vec![box_at(BOX_START, BoxMode::Stable)],
         units: vec![free_unit(frames.clone())],
         forces: Vec::new(),
+        sub_knot: None,
     };
     envelope(s, vec![step(0), step(1)])
 }
@@ -1178,6 +1182,7 @@ fn plan_two_units(x1: f64) -> Plan {
         boxes: vec![box_at(box_start, BoxMode::Stable)],
         units: vec![free_unit(frames0.clone()), free_unit(frames1.clone())],
         forces: Vec::new(),
+        sub_knot: None,
     };
     envelope(s, vec![step(0), step(1)])
 }
@@ -1607,6 +1612,7 @@ max = [3.0, -1.2, 0.5]
             .map(|l| free_unit(straight([0.0, -1.3 - 0.2 * l as f64, 0.0], X, Z)))
             .collect(),
         forces: Vec::new(),
+        sub_knot: None,
     };
     let k1 = Step {
         index: 1,
@@ -1615,6 +1621,7 @@ max = [3.0, -1.2, 0.5]
         boxes: vec![box_at(pb, BoxMode::QuadrupedBody)],
         units: legs,
         forces,
+        sub_knot: None,
     };
     envelope(s, vec![k0, k1])
 }

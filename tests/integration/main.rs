@@ -8,6 +8,7 @@ mod common;
 
 mod bench;
 mod check;
+mod contact_path;
 mod determinism;
 mod export;
 mod gait;

@@ -347,6 +347,7 @@ fn horizontal_arm(wall: EndName) -> Step {
             force: [0.0, 0.0, 5.0],
             latch_moment: Some([0.0; 3]),
         }],
+        sub_knot: None,
     }
 }
 
