@@ -27,12 +27,10 @@ use crate::motion::{Timing, Trajectory};
 use crate::output::plan::{held_connections, FamilyCheck, Frame, UnitState};
 
 /// Largest stray (m) of a latched end from its box face between knots that
-/// the family accepts: 3 mm. A latch is a mechanical coupling; its
+/// `contact_stray` accepts: 3 mm. A latch is a mechanical coupling; its
 /// alignment features centre a mating face that is off by a few
 /// millimetres, and beyond that the link must deflect or the latch
-/// disengage. It is also 100 times the stray of a plain interpolation of
-/// the committed fixtures' knots (tens of cm, see README), so it separates
-/// a path that follows the face from one that does not.
+/// disengage.
 pub const STRAY_TOLERANCE: f64 = 3e-3;
 
 /// Samples per step at which the stray is measured (both knots included).
@@ -52,7 +50,7 @@ struct LatchedEnd {
 fn latched_ends(ctx: &Ctx) -> Vec<LatchedEnd> {
     let mut out = Vec::new();
     for t in 0..ctx.steps().len().saturating_sub(1) {
-        for l in 0..ctx.unit_count() {
+        for l in 0..ctx.steps()[t].units.len() {
             let (Some(now), Some(next)) = (ctx.unit(t, l), ctx.unit(t + 1, l)) else {
                 continue;
             };
@@ -79,6 +77,9 @@ fn latched_ends(ctx: &Ctx) -> Vec<LatchedEnd> {
 
 /// The centre of box `b` at fraction `u` of step t → t+1 (its `path`).
 fn centre_at(ctx: &Ctx, t: usize, b: usize, u: f64) -> Option<[f64; 3]> {
+    if b >= ctx.box_count() || t + 1 >= ctx.steps().len() {
+        return None;
+    }
     ctx.box_state(t, b).map(|now| path_point(ctx, t, b, now, u))
 }
 

@@ -8,9 +8,10 @@
 //! `collision`, `forces`, `moments`, `dynamics`, `landing`, `path`,
 //! `contact_path`, `speed`, `goal`, `rest`.
 //!
-//! A separate `executability` section (`joint_speed`, `joint_torque`)
-//! reports the joint-level limits per unit and joint; it does not count
-//! towards `passed` (see README, "Executable motions").
+//! A separate `executability` section (`joint_speed`, `joint_torque`,
+//! `contact_stray`) reports the joint-level limits per unit and joint and
+//! the stray of latched ends from their box faces between knots; it does
+//! not count towards `passed` (see README, "Executable motions").
 //!
 //! [`gait`] checks a refined gait (`gait.json`) against its plan.
 //!

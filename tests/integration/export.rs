@@ -535,9 +535,15 @@ fn retimed_curves_pass_through_the_plan_knots() {
         let retimed = Trajectory::from_plan_with_timing(&plan, 50.0, Timing::Retimed).unwrap();
         assert!(retimed.retimed && !on_plan.retimed);
         assert!(retimed.duration >= on_plan.duration);
-        let motions = limms::motion::plan_motions(&plan).unwrap();
+        // The motions the export interpolates, through the sub-knots.
+        let motions = limms::motion::plan_motions_with_sub_knots(&plan).unwrap();
         for (l, m) in motions.iter().enumerate() {
             for (i, step) in plan.steps.iter().enumerate() {
+                let j = m
+                    .times
+                    .iter()
+                    .position(|&x| x == step.time)
+                    .expect("a knot time");
                 let tau = retimed.knot_times[i];
                 assert_eq!(on_plan.knot_times[i], step.time);
                 assert!((retimed.clock.plan_time_at(tau) - step.time).abs() < 1e-9);
@@ -546,7 +552,7 @@ fn retimed_curves_pass_through_the_plan_knots() {
                 for k in 0..6 {
                     assert!((a.angles[k] - b.angles[k]).abs() < 1e-9, "{path} knot {i}");
                     assert!(
-                        (a.angles[k] - m.angles[i][k]).abs() < 1e-9,
+                        (a.angles[k] - m.angles[j][k]).abs() < 1e-9,
                         "{path} knot {i}"
                     );
                 }
@@ -612,9 +618,17 @@ fn retiming_keeps_the_intervals_of_a_throw() {
         }
     }
     // The stretchable intervals are within the limit; the throw is not.
-    assert_eq!(retiming.intervals, 13);
+    // The clock's intervals are the 13 plan intervals, split at the
+    // sub-knots of steps 2 and 3 (the arm pushing the box); the release
+    // interval 3–4 is kept in both halves.
+    let subs: Vec<usize> = (0..plan.steps.len())
+        .filter(|&t| plan.steps[t].sub_knot.is_some())
+        .collect();
+    assert_eq!(subs, [2, 3], "the fixture's sub-knots");
+    assert_eq!(retiming.intervals, 13 + 2);
+    assert_eq!(retiming.kept, 9 + 1);
     assert!(
-        retiming.stretched > 0 && retiming.stretched <= 13 - 9,
+        retiming.stretched > 0 && retiming.stretched <= 15 - 10,
         "{retiming:?}"
     );
     assert!(retiming.converged);
@@ -633,7 +647,7 @@ fn retiming_keeps_the_intervals_of_a_throw() {
     let report = traj.speed_report();
     assert!(
         report.contains(
-            "9 kept: knots 3–4, box 0 about to be released; knots 4–12, box 0 in flight)"
+            "10 kept: knots 3–4, box 0 about to be released; knots 4–12, box 0 in flight)"
         ),
         "{report}"
     );

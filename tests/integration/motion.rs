@@ -494,10 +494,16 @@ fn export_samples_at_the_rate_and_passes_through_the_knots() {
             s.velocities
         );
     }
-    // Knot times are multiples of 0.01 s: the samples there are the knots.
-    let m = unit_motion(&p, 0).unwrap();
-    for (t, step) in p.steps.iter().enumerate() {
+    // Knot times are multiples of 0.01 s: the samples there are the knots
+    // (of the motion through the sub-knots, which the export follows).
+    let m = limms::motion::unit_motion_with_sub_knots(&p, 0).unwrap();
+    for step in &p.steps {
         let i = (step.time * 100.0).round() as usize;
+        let t = m
+            .times
+            .iter()
+            .position(|&x| x == step.time)
+            .expect("a knot time");
         for k in 0..JOINTS {
             assert!((u.samples[i].angles[k] - m.angles[t][k]).abs() < 1e-9);
         }
@@ -507,11 +513,9 @@ fn export_samples_at_the_rate_and_passes_through_the_knots() {
     // differences at 1 kHz; a cubic's error is h²·y'''/6).
     let fine = Trajectory::from_plan(&p, 1000.0).unwrap();
     for w in fine.units[0].samples.windows(3) {
-        // The curves are C¹, not C²: skip differences across a knot.
-        if p.steps
-            .iter()
-            .any(|s| s.time > w[0].time && s.time < w[2].time)
-        {
+        // The curves are C¹, not C²: skip differences across a knot or a
+        // sub-knot.
+        if m.times.iter().any(|&x| x > w[0].time && x < w[2].time) {
             continue;
         }
         for k in 0..JOINTS {
