@@ -24,7 +24,7 @@ use rayon::prelude::*;
 use crate::formulation::nlp::KnotState;
 use crate::formulation::{Chain, ContactKind, StepModes, Target, UnitMode};
 use crate::model::{corner_offsets, End, World, FRAMES, LINKS};
-use crate::motion::{Timing, Trajectory};
+use crate::motion::trajectory::PlanCurves;
 use crate::output::plan::{held_connections, Frame, Plan, SubKnot, SubKnotUnit};
 use crate::scenario::Scenario;
 use crate::solve::NlpSettings;
@@ -331,7 +331,7 @@ pub fn add_sub_knots(plan: &mut Plan, settings: &NlpSettings) -> Result<SubKnotR
     for step in &mut bare.steps {
         step.sub_knot = None;
     }
-    let knots_only = Trajectory::from_plan_with_timing(&bare, 1.0, Timing::Plan).ok();
+    let knots_only = PlanCurves::new(&bare).ok();
     // Knot 0 has no latches (every unit starts free), and the NLP of knot
     // 0 would pin the boxes to their start.
     let solved: Vec<(usize, Option<(SubKnot, f64)>)> = (1..steps.saturating_sub(1))

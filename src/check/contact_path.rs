@@ -23,7 +23,7 @@ use super::v3::{add, dist, g, gv};
 use super::{Acc, Ctx};
 use crate::formulation::{EndName, Target, UnitMode};
 use crate::model::{face_offset, End, FACE_NAMES};
-use crate::motion::{Timing, Trajectory};
+use crate::motion::trajectory::PlanCurves;
 use crate::output::plan::{held_connections, FamilyCheck, Frame, UnitState};
 
 /// Largest stray (m) of a latched end from its box face between knots that
@@ -154,7 +154,7 @@ fn largest(ctx: &Ctx) -> Option<(f64, String)> {
         return Some((0.0, "none".into()));
     }
     let robot = &ctx.s.robot;
-    let traj = Trajectory::from_plan_with_timing(ctx.plan, 1.0, Timing::Plan).ok()?;
+    let traj = PlanCurves::new(ctx.plan).ok()?;
     let mut best = (0.0, "none".to_string());
     for e in &ends {
         let (ta, tb) = (ctx.steps()[e.t].time, ctx.steps()[e.t + 1].time);

@@ -476,6 +476,48 @@ fn unit_trajectory(
     }
 }
 
+/// The 8 frames of a sample: the forward kinematics of its joint angles
+/// from its base pose.
+fn sample_frames(robot: &crate::scenario::Robot, s: &Sample) -> Vec<Frame> {
+    let base = Pose {
+        position: s.base_position,
+        rotation: from_quaternion(s.base_quaternion),
+    };
+    forward_kinematics(robot, &base, &s.angles)
+}
+
+/// The curves `limms export --rate` samples, through the knots and the
+/// sub-knots, on the plan's own clock, evaluated at any time without
+/// sampling the whole trajectory (whose cost grows with its duration).
+#[derive(Debug, Clone)]
+pub struct PlanCurves {
+    motions: Vec<UnitMotion>,
+}
+
+impl PlanCurves {
+    /// The curves of every unit of `plan`; errors as
+    /// [`Trajectory::from_plan`] does on knot times that do not increase or
+    /// frames that give no joint angles.
+    pub fn new(plan: &Plan) -> Result<PlanCurves> {
+        check_knot_times(plan)?;
+        Ok(PlanCurves {
+            motions: plan_motions_with_sub_knots(plan)?,
+        })
+    }
+
+    /// The 8 frames of unit `index` at plan time `time`, or `None` without
+    /// such a unit.
+    pub fn frames_at(
+        &self,
+        robot: &crate::scenario::Robot,
+        index: usize,
+        time: f64,
+    ) -> Option<Vec<Frame>> {
+        let m = self.motions.get(index)?;
+        Some(sample_frames(robot, &UnitCurves::new(m).sample(time, time)))
+    }
+}
+
 /// Errors unless the plan has knots and their times increase.
 fn check_knot_times(plan: &Plan) -> Result<()> {
     if let Some(w) = plan
@@ -601,12 +643,7 @@ impl Trajectory {
         index: usize,
         time: f64,
     ) -> Option<Vec<Frame>> {
-        let s = self.sample_at(index, time)?;
-        let base = Pose {
-            position: s.base_position,
-            rotation: from_quaternion(s.base_quaternion),
-        };
-        Some(forward_kinematics(robot, &base, &s.angles))
+        Some(sample_frames(robot, &self.sample_at(index, time)?))
     }
 
     /// The kept intervals that are over the limit (retimed only).

@@ -24,6 +24,23 @@ pub const FORCES_SIZE: (u32, u32) = (960, 480);
 /// Residuals at or below this are drawn at this value on the log axis.
 const LOG_FLOOR: f64 = 1e-12;
 
+/// Residuals at or above this (and non-finite ones) are drawn at this value
+/// on the log axis: a plan with absurd residuals still plots, on a finite
+/// axis of at most 24 decades.
+const LOG_CEILING: f64 = 1e12;
+
+/// Most iteration labels on the convergence plot's x axis.
+const MAX_X_LABELS: usize = 32;
+
+/// A residual as the log axis draws it, within [LOG_FLOOR, LOG_CEILING].
+fn on_log_axis(y: f64) -> f64 {
+    if y.is_nan() {
+        LOG_CEILING
+    } else {
+        y.clamp(LOG_FLOOR, LOG_CEILING)
+    }
+}
+
 const FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 const FAMILY: &str = "sans-serif";
 
@@ -208,7 +225,7 @@ fn draw_convergence<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, series: &
     root.fill(&WHITE).map_err(e)?;
     let ys = series
         .iter()
-        .flat_map(|s| s.points.iter().map(|p| p.1.max(LOG_FLOOR)));
+        .flat_map(|s| s.points.iter().map(|p| on_log_axis(p.1)));
     let (lo, hi) = ys.fold((f64::INFINITY, 0.0f64), |(lo, hi), y| {
         (lo.min(y), hi.max(y))
     });
@@ -221,6 +238,7 @@ fn draw_convergence<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, series: &
     let last = series
         .iter()
         .flat_map(|s| s.points.iter().map(|p| p.0))
+        .filter(|x| x.is_finite())
         .fold(0.0f64, f64::max);
     let mut chart = ChartBuilder::on(root)
         .caption("ADMM consensus residuals", (FAMILY, 24))
@@ -233,7 +251,7 @@ fn draw_convergence<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, series: &
         .configure_mesh()
         .x_desc("ADMM iteration")
         .y_desc("residual (m; r_RL unitless)")
-        .x_labels(last as usize + 2)
+        .x_labels((last as usize).saturating_add(2).min(MAX_X_LABELS))
         .x_label_formatter(&|x| format!("{x:.0}"))
         .y_label_formatter(&|y| format!("{y:.0e}"))
         .label_style((FAMILY, 14))
@@ -243,11 +261,7 @@ fn draw_convergence<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, series: &
     for (i, s) in series.iter().enumerate() {
         let c = color(i / 2);
         let max = i % 2 == 1;
-        let pts: Vec<(f64, f64)> = s
-            .points
-            .iter()
-            .map(|&(x, y)| (x, y.max(LOG_FLOOR)))
-            .collect();
+        let pts: Vec<(f64, f64)> = s.points.iter().map(|&(x, y)| (x, on_log_axis(y))).collect();
         let style = c.stroke_width(2);
         if max {
             chart

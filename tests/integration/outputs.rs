@@ -280,3 +280,19 @@ fn quiet_and_json_log_exclude_each_other() {
     assert_eq!(code, 2, "{stderr}");
     assert!(stderr.contains("--json-log"), "{stderr}");
 }
+
+/// A plan with absurd residuals (1e300, infinite, NaN) and iteration
+/// numbers still plots its convergence, at once, on a finite log axis.
+#[test]
+fn absurd_residuals_still_plot() {
+    let mut plan = fixture();
+    let n = plan.admm.iterations.len();
+    assert!(n >= 2, "the fixture has iterations");
+    plan.admm.iterations[0].residuals.box_position.max = 1e300;
+    plan.admm.iterations[0].residuals.joint_position.mean = f64::INFINITY;
+    plan.admm.iterations[1].residuals.joint_rotation.max = f64::NAN;
+    plan.admm.iterations[1].iteration = usize::MAX / 2;
+    let dir = temp_dir("absurd-residuals");
+    let svg = limms::output::plots::convergence_svg(&plan, &dir.join("c.svg")).unwrap();
+    assert!(svg.contains("<svg"), "{}", &svg[..svg.len().min(200)]);
+}
