@@ -160,13 +160,13 @@ fn violations(m: &NlpModel, x: &[f64]) -> Vec<f64> {
     m.violations(x, Family::ALL.len(), Family::Bounds.index())
 }
 
-/// How far the joints of unit `l` turn from `prev` to `st` (modes
-/// `prev_modes`, `modes`): Σ (1 − cos Δθ) over its joints, the rolls of end
-/// links held in the same latch included.
+/// How far the joints of unit `l` turn from `prev` to the link axes `x`
+/// and bend axes `z` (modes `prev_modes`, `modes`): Σ (1 − cos Δθ) over its
+/// joints, the rolls of end links held in the same latch included.
 fn joint_travel(
     s: &Scenario,
     prev: &KnotState,
-    st: &KnotState,
+    (x, z): (&[[f64; 3]; LINKS], &[[f64; 3]; LINKS]),
     prev_modes: &StepModes,
     modes: &StepModes,
     l: usize,
@@ -175,13 +175,13 @@ fn joint_travel(
     let joints: f64 = (1..LINKS)
         .filter_map(|k| {
             let (c0, s0, _) = joint_cos_sin(axes[k - 1], k, &prev.axes[l], &prev.bends[l])?;
-            let (c1, s1, _) = joint_cos_sin(axes[k - 1], k, &st.axes[l], &st.bends[l])?;
+            let (c1, s1, _) = joint_cos_sin(axes[k - 1], k, x, z)?;
             Some(1.0 - (c0 * c1 + s0 * s1))
         })
         .sum();
     let ends: f64 = held_end_links(&s.robot, prev_modes, modes, l)
         .into_iter()
-        .map(|link| 1.0 - crate::model::dot(prev.bends[l][link], st.bends[l][link]))
+        .map(|link| 1.0 - crate::model::dot(prev.bends[l][link], z[link]))
         .sum();
     joints + ends
 }
@@ -199,14 +199,10 @@ fn align_joints(
     st: &mut KnotState,
 ) {
     for l in 0..st.bends.len() {
-        let mut turned = st.clone();
-        for z in &mut turned.bends[l] {
-            *z = z.map(|c| -c);
-        }
-        if joint_travel(s, prev, &turned, prev_modes, modes, l)
-            < joint_travel(s, prev, st, prev_modes, modes, l)
-        {
-            st.bends[l] = turned.bends[l];
+        let turned = st.bends[l].map(|z| z.map(|c| -c));
+        let travel = |z| joint_travel(s, prev, (&st.axes[l], z), prev_modes, modes, l);
+        if travel(&turned) < travel(&st.bends[l]) {
+            st.bends[l] = turned;
         }
     }
 }
