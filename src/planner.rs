@@ -142,8 +142,9 @@ fn plan_until(
     // Otherwise the iterate that got furthest (ties: the smaller violation,
     // then the later iterate) is polished over all knots as the best effort.
     // An iterate whose plan passes ranks above every one whose plan does not:
-    // `best` keeps whether its plan passed the checker.
-    let mut best: Option<(AdmmOutcome, PolishOutcome, bool)> = None;
+    // `best` keeps whether its plan passed the checker, and the sub-knots
+    // that plan was checked with (the final plan reuses them).
+    let mut best: Option<(AdmmOutcome, PolishOutcome, bool, Option<SubKnots>)> = None;
     let mut polish_seconds = 0.0;
     let mut polish_time_limits = 0;
     let mut planned = false;
@@ -162,21 +163,27 @@ fn plan_until(
         // Feasible: every knot polished, and the plan they make passes the
         // independent checker (which measures some families otherwise than
         // the NLP's rows do).
-        let feasible = pol.failed_knot.is_none()
-            && pol.max_violation_after() <= settings.check_tolerance
-            && crate::check::check_plan(
-                &with_sub_knots(assemble(s, o, &pol, None), &settings.polish),
-                settings.check_tolerance,
-            )
-            .passed;
+        let checked = (pol.failed_knot.is_none()
+            && pol.max_violation_after() <= settings.check_tolerance)
+            .then(|| {
+                let clock = Instant::now();
+                let plan = with_sub_knots(assemble(s, o, &pol, None), &settings.polish);
+                polish_seconds += clock.elapsed().as_secs_f64();
+                plan
+            });
+        let feasible = checked
+            .as_ref()
+            .is_some_and(|p| crate::check::check_plan(p, settings.check_tolerance).passed);
+        let sub_knots: Option<SubKnots> =
+            checked.map(|p| p.steps.into_iter().map(|st| st.sub_knot).collect());
         // A plan that passes beats one that does not, whatever their
         // polish violations (a coupled tail can polish every knot and still
         // fail the checker).
         let better = best
             .as_ref()
-            .is_none_or(|(_, b, b_feasible)| rank(&pol, feasible) >= rank(b, *b_feasible));
+            .is_none_or(|(_, b, b_feasible, _)| rank(&pol, feasible) >= rank(b, *b_feasible));
         if better {
-            best = Some((o.clone(), pol, feasible));
+            best = Some((o.clone(), pol, feasible, sub_knots));
         }
         planned |= feasible;
         feasible
@@ -208,7 +215,7 @@ fn plan_until(
     let interrupted = stop.load(Ordering::SeqCst);
     // A stop raised during the iteration that planned stopped nothing.
     let stopped_early = (interrupted && !planned).then(cause);
-    let (mut outcome, mut pol, _) = best.expect("ADMM offers every iterate");
+    let (mut outcome, mut pol, _, mut sub_knots) = best.expect("ADMM offers every iterate");
     // After Ctrl-C the best plan so far is returned as it is: the knots
     // after its first failed one keep their ADMM poses.
     if pol.failed_knot.is_some() && !interrupted {
@@ -223,6 +230,7 @@ fn plan_until(
         );
         polish_seconds += pol.seconds;
         polish_time_limits += pol.time_limits;
+        sub_knots = None;
     }
     let time_limits_hit = TimeLimitsHit {
         mip: last
@@ -237,9 +245,19 @@ fn plan_until(
     outcome.mip_seconds = last.mip_seconds;
     outcome.nlp_seconds = last.nlp_seconds;
     outcome.converged = last.converged;
-    let sub_clock = Instant::now();
-    let mut plan = with_sub_knots(assemble(s, &outcome, &pol, stopped_early), &settings.polish);
-    polish_seconds += sub_clock.elapsed().as_secs_f64();
+    let mut plan = assemble(s, &outcome, &pol, stopped_early);
+    match sub_knots {
+        Some(subs) => {
+            for (step, sub) in plan.steps.iter_mut().zip(subs) {
+                step.sub_knot = sub;
+            }
+        }
+        None => {
+            let clock = Instant::now();
+            plan = with_sub_knots(plan, &settings.polish);
+            polish_seconds += clock.elapsed().as_secs_f64();
+        }
+    }
     plan.stats = Stats {
         mip_solver: mip_backend.name().into(),
         nlp_solver: "ripopt".into(),
@@ -258,6 +276,9 @@ fn plan_until(
     plan.check = crate::check::check_plan(&plan, settings.check_tolerance);
     Ok(plan)
 }
+
+/// The sub-knot of every step of a plan (`None` where a step has none).
+type SubKnots = Vec<Option<crate::output::plan::SubKnot>>;
 
 /// `plan` with its mid-step sub-knots ([`crate::sub_knots::add_sub_knots`]);
 /// a plan they cannot be computed for (not well formed) is returned as it
