@@ -68,6 +68,11 @@ pub struct AdmmSettings {
     pub nlp: NlpSettings,
     /// How the NLP step is split (default [`NlpSplit::PerKnot`]).
     pub nlp_split: NlpSplit,
+    /// Whether every knot NLP holds the static joint torques to
+    /// `robot.joint_torque` ([`crate::formulation::nlp::JointMoment`];
+    /// default false: `limms check` reports them). Polish then holds them
+    /// too.
+    pub joint_torque: bool,
 }
 
 /// How the NLP step of an ADMM iteration is solved. Without couplings
@@ -176,6 +181,7 @@ impl Default for AdmmSettings {
                 give_up: None,
             },
             nlp_split: NlpSplit::PerKnot,
+            joint_torque: false,
         }
     }
 }
@@ -276,6 +282,9 @@ pub struct AdmmOutcome {
     pub nlp_seconds: f64,
     /// Whether the loop stopped on the residual threshold.
     pub converged: bool,
+    /// Whether the knot NLPs held the static joint torques
+    /// ([`AdmmSettings::joint_torque`]).
+    pub joint_torque: bool,
 }
 
 /// One consensus pair: MIP column, knot, quantity, scale.
@@ -468,8 +477,10 @@ fn solve_knots(
     targets: &[Vec<(Quantity, usize, f64, f64)>],
     backend: &dyn NlpBackend,
     settings: &NlpSettings,
+    joint_torque: bool,
 ) -> KnotsSolved {
     let mut nb = NlpBuilder::new(s, world);
+    nb.joint_torque = joint_torque;
     for &t in knots {
         let idx = nb.add_knot(t, &modes[t], &guesses[t]);
         let kv = nb.knots[idx].clone();
@@ -598,6 +609,7 @@ fn finish(
         mip_seconds: lp_sol.seconds,
         nlp_seconds: 0.0,
         converged: false,
+        joint_torque: false,
     }
 }
 
@@ -980,6 +992,7 @@ pub fn run(
                         &targets,
                         nlp_backend,
                         &settings.nlp,
+                        settings.joint_torque,
                     )
                 })
                 .collect(),
@@ -998,6 +1011,7 @@ pub fn run(
                     &targets,
                     nlp_backend,
                     &whole,
+                    settings.joint_torque,
                 )]
             }
         };
@@ -1088,6 +1102,7 @@ pub fn run(
         candidate.history = history.clone();
         candidate.mip_seconds = mip_total;
         candidate.nlp_seconds = nlp_total;
+        candidate.joint_torque = settings.joint_torque;
         if on_iterate(&candidate) {
             return Ok(candidate);
         }

@@ -251,13 +251,20 @@ struct SettingsArgs {
     /// free and `limms check` reports their speeds; `enforce` makes polish
     /// hold every joint's turn per step to ω·Δt/1.5, so the exported curve
     /// through the knots stays within ω on the plan's own clock.
-    #[arg(long, value_enum, default_value_t = JointSpeedArg::Report)]
-    joint_speed: JointSpeedArg,
+    #[arg(long, value_enum, default_value_t = LimitArg::Report)]
+    joint_speed: LimitArg,
+    /// Static joint torque limit (`robot.joint_torque`, with the links'
+    /// weights and the loads chained to them): `report` leaves the torques
+    /// free and `limms check` reports them; `enforce` makes every knot NLP
+    /// (ADMM's and polish's) hold each joint's torque within it.
+    #[arg(long, value_enum, default_value_t = LimitArg::Report)]
+    joint_torque: LimitArg,
 }
 
-/// `--joint-speed`.
-#[derive(Clone, Copy, clap::ValueEnum)]
-enum JointSpeedArg {
+/// `--joint-speed`, `--joint-torque`: whether a robot limit is only
+/// reported or held by the planner.
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum LimitArg {
     Report,
     Enforce,
 }
@@ -337,11 +344,12 @@ impl SettingsArgs {
         let mut settings = PlanSettings {
             time_budget: self.max_time,
             joint_speed: match self.joint_speed {
-                JointSpeedArg::Report => limms::polish::JointSpeed::Report,
-                JointSpeedArg::Enforce => limms::polish::JointSpeed::Enforce,
+                LimitArg::Report => limms::polish::JointSpeed::Report,
+                LimitArg::Enforce => limms::polish::JointSpeed::Enforce,
             },
             ..PlanSettings::default()
         };
+        settings.admm.joint_torque = self.joint_torque == LimitArg::Enforce;
         settings.admm.iterations = self.iterations;
         settings.admm.mip.time_limit = self.time_limit;
         settings.admm.first_mip.time_limit = self.time_limit;
@@ -845,11 +853,22 @@ fn print_summary(p: &Plan) {
             e.joint_speed_limit,
             max(|j| j.max_torque),
             e.joint_torque_limit,
-            if e.within_limits { "within" } else { "EXCEEDED" },
-            if p.polish.joint_speed_enforced {
-                "joint speed enforced in polish, torque not"
+            if e.within_limits {
+                "within".to_string()
             } else {
-                "not enforced"
+                let over: Vec<&str> = e
+                    .families
+                    .iter()
+                    .filter(|f| !f.passed)
+                    .map(|f| f.family.as_str())
+                    .collect();
+                format!("EXCEEDED: {}", over.join(", "))
+            },
+            match (p.polish.joint_speed_enforced, p.polish.joint_torque_enforced) {
+                (true, true) => "joint speed enforced in polish, torque in every NLP",
+                (true, false) => "joint speed enforced in polish, torque not",
+                (false, true) => "torque enforced in every NLP, joint speed not",
+                (false, false) => "not enforced",
             }
         );
     }

@@ -502,6 +502,7 @@ pub fn assemble(
             iterations: pol.iterations,
             coupled_from: pol.coupled_from,
             joint_speed_enforced: pol.joint_speed == JointSpeed::Enforce,
+            joint_torque_enforced: admm.joint_torque,
         },
         stats: Stats {
             mip_solver: String::new(),

@@ -138,6 +138,7 @@ fn whole_horizon<'a>(h: &Horizon<'a>, starts: &[KnotState]) -> NlpBuilder<'a> {
     nb.coupled = true;
     nb.friction_pyramid = true;
     nb.joint_speed = h.joint_speed;
+    nb.joint_torque = h.admm.joint_torque;
     for (t, modes) in h.admm.modes.iter().enumerate() {
         nb.add_knot(t, modes, &starts[t]);
     }
@@ -416,6 +417,7 @@ pub fn polish(
             let mut nb = NlpBuilder::new(s, world);
             nb.friction_pyramid = true;
             nb.joint_speed = enforce;
+            nb.joint_torque = admm.joint_torque;
             let k = nb.add_knot(t, modes, &start);
             nb.hold_box_and_forces(k, &g);
             if t > 0 && enforce {

@@ -294,6 +294,29 @@ impl StepModes {
         None
     }
 
+    /// The end of unit `l` that stands on a floor: the base of a free unit
+    /// (it rolls on it) or of a unit in ground contact there, else the tip
+    /// in ground contact.
+    pub fn ground_end(&self, l: usize) -> Option<End> {
+        let contact = self.ground_contact.get(l).copied().unwrap_or([false; 2]);
+        if contact[0] || self.unit_modes.get(l) == Some(&UnitMode::Free) {
+            Some(End::Base)
+        } else if contact[1] {
+            Some(End::Tip)
+        } else {
+            None
+        }
+    }
+
+    /// The supported end of every unit ([`supports`]).
+    pub fn supports(&self) -> Vec<Support> {
+        supports(
+            self.unit_modes.len(),
+            |l, e| self.target(l, e),
+            |l| self.ground_end(l),
+        )
+    }
+
     /// Whether box `b` is carried (manipulated or a quadruped body), so its
     /// arm and leg latches carry force. At the knot where a carried box
     /// becomes stable or free its latches may still be closed (the force of
@@ -347,6 +370,105 @@ impl StepModes {
     }
 }
 
+/// Why an end is a unit's supported end, the end its loads are carried to
+/// in the static joint torques.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SupportKind {
+    /// Latched to a wall or ground anchor.
+    Anchor,
+    /// Standing on a floor (a free unit's base, a leg's foot).
+    Ground,
+    /// Latched to another unit that is itself supported: the parent.
+    Unit(usize),
+    /// Latched to a box only: the unit hangs from it.
+    Box,
+    /// Nothing holds the unit: the base, by convention.
+    None,
+}
+
+/// A unit's supported end at one knot and why.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Support {
+    /// The end the loads are carried to.
+    pub end: End,
+    /// What holds it.
+    pub kind: SupportKind,
+}
+
+/// The supported end of each of `units` units, given what each end is
+/// latched to (`target`) and which end stands on a floor (`ground`). In
+/// this order: an end latched to a wall anchor; the end on the floor; an
+/// end latched to a unit that is itself supported (chains, searched from
+/// the held units outwards); an end latched to a box (the unit hangs from
+/// it); the base.
+pub fn supports(
+    units: usize,
+    target: impl Fn(usize, End) -> Option<Target>,
+    ground: impl Fn(usize) -> Option<End>,
+) -> Vec<Support> {
+    let direct = |l: usize, pick: &dyn Fn(&Target) -> bool| {
+        End::BOTH
+            .into_iter()
+            .find(|&e| target(l, e).as_ref().is_some_and(pick))
+    };
+    let mut out: Vec<Option<Support>> = (0..units)
+        .map(|l| {
+            if let Some(end) = direct(l, &|t| matches!(t, Target::WallAnchor { .. })) {
+                Some(Support {
+                    end,
+                    kind: SupportKind::Anchor,
+                })
+            } else {
+                ground(l).map(|end| Support {
+                    end,
+                    kind: SupportKind::Ground,
+                })
+            }
+        })
+        .collect();
+    let fallback = |l: usize| match direct(l, &|t| matches!(t, Target::BoxAnchor { .. })) {
+        Some(end) => Support {
+            end,
+            kind: SupportKind::Box,
+        },
+        None => Support {
+            end: End::Base,
+            kind: SupportKind::None,
+        },
+    };
+    loop {
+        let mut changed = true;
+        while changed {
+            changed = false;
+            for l in 0..units {
+                if out[l].is_some() {
+                    continue;
+                }
+                let parent = End::BOTH.into_iter().find_map(|end| match target(l, end) {
+                    Some(Target::Unit { unit, .. })
+                        if out.get(unit).is_some_and(Option::is_some) =>
+                    {
+                        Some(Support {
+                            end,
+                            kind: SupportKind::Unit(unit),
+                        })
+                    }
+                    _ => None,
+                });
+                if parent.is_some() {
+                    out[l] = parent;
+                    changed = true;
+                }
+            }
+        }
+        match out.iter().position(Option::is_none) {
+            Some(l) => out[l] = Some(fallback(l)),
+            None => break,
+        }
+    }
+    out.into_iter().flatten().collect()
+}
+
 /// Constraint families, for violation reports (NLP and polish).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -367,6 +489,8 @@ pub enum Family {
     Dynamics,
     /// Point and ground speed limits between knots.
     Speed,
+    /// Static joint torques within `robot.joint_torque`.
+    JointTorque,
     /// Box inside its goal region at the final knot.
     Goal,
     /// Variable bounds.
@@ -375,7 +499,7 @@ pub enum Family {
 
 impl Family {
     /// All families in report order.
-    pub const ALL: [Family; 10] = [
+    pub const ALL: [Family; 11] = [
         Family::Kinematics,
         Family::Latching,
         Family::Regions,
@@ -384,6 +508,7 @@ impl Family {
         Family::Moments,
         Family::Dynamics,
         Family::Speed,
+        Family::JointTorque,
         Family::Goal,
         Family::Bounds,
     ];

@@ -14,7 +14,7 @@
 
 use std::collections::BTreeMap;
 
-use super::{BoxMode, ContactKind, Family, StepModes, UnitMode};
+use super::{BoxMode, ContactKind, Family, StepModes, Support, SupportKind, Target, UnitMode};
 use crate::model::{
     corner_offsets, cross, dot, face_offset, sub, End, World, BOX_FACES, FACE_NORMALS, FRAMES,
     LANDING_MARGIN, LINKS,
@@ -151,6 +151,9 @@ pub struct KnotVars {
     /// Per unit, the joint angles the knot's own vectors carry, as cos θ
     /// and sin θ ([`NlpBuilder::joint_speed`] only; empty otherwise).
     pub joint_trig: Vec<Vec<JointTrig>>,
+    /// Per unit, the static moment about each joint
+    /// ([`NlpBuilder::joint_torque`] only; empty otherwise).
+    pub joint_moments: Vec<Vec<JointMoment>>,
 }
 
 /// How much faster than its knot-to-knot average a joint may turn on the
@@ -179,6 +182,23 @@ pub struct JointTrig {
     pub cos: Var,
     /// sin θ_k.
     pub sin: Var,
+}
+
+/// M_k, the static moment about joint k's point p_k of every load on the
+/// part of the structure beyond the joint, seen from the unit's supported
+/// end ([`crate::formulation::supports`]): the links' weights at their
+/// midpoints, the reaction −f, −τ of the box latch at the far end, and
+/// every unit chained to that end. An auxiliary 3-vector, so that the
+/// torque τ_k = a_k·M_k stays bilinear.
+#[derive(Debug, Clone)]
+pub struct JointMoment {
+    /// Joint k (1…6): between links k−1 and k.
+    pub joint: usize,
+    /// M_k, N·m.
+    pub moment: Var3,
+    /// M_k as an expression of the knot's points, contact forces and latch
+    /// moments (the right-hand side of its defining rows).
+    pub loads: Vec3,
 }
 
 /// The vectors joint k (1…6) turns and its axis, (u, u′, a), from link
@@ -315,6 +335,9 @@ impl KnotVars {
             out.extend(jt.w);
             out.extend([jt.cos, jt.sin]);
         }
+        for jm in self.joint_moments.iter().flatten() {
+            out.extend(jm.moment);
+        }
         out
     }
 }
@@ -375,6 +398,10 @@ impl KnotVars {
                 }
             }
         }
+        for jm in self.joint_moments.iter().flatten() {
+            let value = std::array::from_fn(|c| jm.loads[c].eval(x));
+            put(x, &jm.moment, value);
+        }
     }
 }
 
@@ -401,6 +428,10 @@ pub struct NlpBuilder<'a> {
     /// auxiliary [`JointTrig`] variables, and [`NlpBuilder::joint_speed_from`]
     /// and the couplings bound the turn of every joint between knots.
     pub joint_speed: bool,
+    /// Set to hold every joint's static torque to `robot.joint_torque`
+    /// (ADMM's knot NLPs and polish): each knot gets the auxiliary
+    /// [`JointMoment`] variables and |a_k·M_k| ≤ τ_max.
+    pub joint_torque: bool,
     /// The planes between two boxes' paths, one per pair and step
     /// ([`NlpBuilder::add_couplings`]).
     pub box_pair_planes: Vec<BoxPairPlane>,
@@ -456,6 +487,7 @@ impl<'a> NlpBuilder<'a> {
             coupled: false,
             friction_pyramid: false,
             joint_speed: false,
+            joint_torque: false,
             box_pair_planes: Vec::new(),
             prev_box_modes: None,
         }
@@ -647,6 +679,9 @@ impl<'a> NlpBuilder<'a> {
         self.regions_and_contacts(t, modes, &kv);
         self.collision(modes, &mut kv, guess);
         self.forces_and_moments(modes, &kv);
+        if self.joint_torque {
+            self.joint_torques(modes, &mut kv);
+        }
         self.prev_box_modes = Some(modes.box_modes.clone());
         self.knots.push(kv);
         self.knots.len() - 1
@@ -914,6 +949,103 @@ impl<'a> NlpBuilder<'a> {
                     self.model.eq(m, fam(Family::Moments));
                 }
             }
+        }
+    }
+
+    /// |τ_k| = |a_k·M_k| ≤ `robot.joint_torque` for the six joints of every
+    /// unit, a_k the joint's world axis (x_k of a twist, z_k of a bend) and
+    /// M_k its [`JointMoment`], the statics `limms check` reports.
+    fn joint_torques(&mut self, modes: &StepModes, kv: &mut KnotVars) {
+        let robot = &self.s.robot;
+        let supports = modes.supports();
+        for l in 0..self.s.units.count {
+            let mut unit = Vec::new();
+            for k in 1..LINKS {
+                let pk = vec3(kv.points[l][k]);
+                let mut loads: Vec3 = [Expr::zero(), Expr::zero(), Expr::zero()];
+                self.moment_beyond(modes, &supports, kv, (l, k), &pk, 0, &mut loads);
+                let initial = std::array::from_fn(|c| loads[c].eval(&self.model.initial));
+                let moment = self.var3(f64::NEG_INFINITY, f64::INFINITY, initial);
+                for (m, e) in moment.iter().zip(&loads) {
+                    self.model
+                        .eq(Expr::from(*m) - e.clone(), fam(Family::JointTorque));
+                }
+                let axis = match robot.joint_axes[k - 1] {
+                    JointAxis::Twist => kv.axes[l][k],
+                    JointAxis::Bend => kv.bends[l][k],
+                };
+                let tau = dot3(&vec3(axis), &vec3(moment));
+                let limit = robot.joint_torque;
+                self.model
+                    .range(tau, -limit, limit, fam(Family::JointTorque));
+                unit.push(JointMoment {
+                    joint: k,
+                    moment,
+                    loads,
+                });
+            }
+            kv.joint_moments.push(unit);
+        }
+    }
+
+    /// Adds to `m` the moment about `pk` of the loads on unit `l` beyond
+    /// its joint `k` (`k = 0`: the whole unit) and on every unit chained to
+    /// its far end.
+    #[allow(clippy::too_many_arguments)]
+    fn moment_beyond(
+        &self,
+        modes: &StepModes,
+        supports: &[Support],
+        kv: &KnotVars,
+        (l, k): (usize, usize),
+        pk: &Vec3,
+        depth: usize,
+        m: &mut Vec3,
+    ) {
+        let (robot, gravity) = (&self.s.robot, self.s.limits.gravity);
+        let Some(support) = supports.get(l).filter(|_| depth <= supports.len()) else {
+            return;
+        };
+        let point = |j: usize| vec3(kv.points[l][j]);
+        let links = match (k, support.end) {
+            (0, _) => 0..LINKS,
+            (_, End::Base) => k..LINKS,
+            (_, End::Tip) => 0..k,
+        };
+        for j in links {
+            // (c − p_k) × (0, 0, −w) = (−w·r_y, w·r_x, 0).
+            let w = robot.link_mass(j) * gravity;
+            let (a, b) = (point(j), point(j + 1));
+            let r: Vec3 =
+                std::array::from_fn(|c| 0.5 * (a[c].clone() + b[c].clone()) - pk[c].clone());
+            m[0] -= w * r[1].clone();
+            m[1] += w * r[0].clone();
+        }
+        let far = support.end.other();
+        match modes.target(l, far) {
+            Some(Target::BoxAnchor {
+                box_index, face, ..
+            }) => {
+                if let Some(f) = kv.forces.get(&(box_index, face, l)) {
+                    let pf = point(far.frame());
+                    let r: Vec3 = std::array::from_fn(|c| pf[c].clone() - pk[c].clone());
+                    let rf = cross3(&r, &vec3(*f));
+                    for (mc, e) in m.iter_mut().zip(rf) {
+                        *mc -= e;
+                    }
+                    if let Some(tau) = kv.latch_moments.get(&(box_index, face)) {
+                        for (mc, t) in m.iter_mut().zip(tau) {
+                            *mc -= Expr::from(*t);
+                        }
+                    }
+                }
+            }
+            Some(Target::Unit { unit: child, .. })
+                if supports.get(child).map(|c| c.kind) == Some(SupportKind::Unit(l)) =>
+            {
+                self.moment_beyond(modes, supports, kv, (child, 0), pk, depth + 1, m);
+            }
+            _ => {}
         }
     }
 

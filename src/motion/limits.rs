@@ -19,7 +19,8 @@
 //! outwards); an end latched to a box (the unit hangs from it); the base.
 
 use crate::check::v3::{add, cross, dot, neg, scale, sub, V3};
-use crate::formulation::Target;
+use crate::formulation::{self, Target};
+pub use crate::formulation::{Support, SupportKind};
 use crate::model::{End, FRAMES, LINKS};
 use crate::output::plan::{Step, UnitState};
 use crate::scenario::Robot;
@@ -27,92 +28,13 @@ use crate::scenario::Robot;
 use super::joint_angles::{check_robot_shape, joint_axis, UnitMotion, JOINTS};
 use super::rotation::axis_of;
 
-/// Why an end is a unit's supported end.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SupportKind {
-    /// Latched to a wall or ground anchor.
-    Anchor,
-    /// Standing on a floor (`ground_contact`).
-    Ground,
-    /// Latched to another unit that is supported: the parent.
-    Unit(usize),
-    /// Latched to a box only: the unit hangs from the box.
-    Box,
-    /// Nothing holds the unit: the base, by convention.
-    None,
-}
-
-/// A unit's supported end at one knot and why.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Support {
-    /// The end the loads are carried to.
-    pub end: End,
-    /// What holds it.
-    pub kind: SupportKind,
-}
-
 /// The supported end of every unit at a knot (rules in the module doc).
 pub fn supports(step: &Step) -> Vec<Support> {
-    let n = step.units.len();
-    let mut out: Vec<Option<Support>> = vec![None; n];
-    let direct = |u: &UnitState, pick: &dyn Fn(&Target) -> bool| {
-        End::BOTH
-            .into_iter()
-            .find(|e| u.connection(*e).is_some_and(pick))
-    };
-    for (l, u) in step.units.iter().enumerate() {
-        if let Some(end) = direct(u, &|t| matches!(t, Target::WallAnchor { .. })) {
-            out[l] = Some(Support {
-                end,
-                kind: SupportKind::Anchor,
-            });
-        } else if let Some(e) = u.ground_contact.first() {
-            out[l] = Some(Support {
-                end: End::from(*e),
-                kind: SupportKind::Ground,
-            });
-        }
-    }
-    // Then chains from the held units outwards; then units hanging from a
-    // box, and the rest, each the root of its own chain.
-    let fallback = |u: &UnitState| match direct(u, &|t| matches!(t, Target::BoxAnchor { .. })) {
-        Some(end) => Support {
-            end,
-            kind: SupportKind::Box,
-        },
-        None => Support {
-            end: End::Base,
-            kind: SupportKind::None,
-        },
-    };
-    loop {
-        let mut changed = true;
-        while changed {
-            changed = false;
-            for (l, u) in step.units.iter().enumerate() {
-                if out[l].is_some() {
-                    continue;
-                }
-                for end in End::BOTH {
-                    if let Some(Target::Unit { unit, .. }) = u.connection(end) {
-                        if out.get(*unit).is_some_and(Option::is_some) {
-                            out[l] = Some(Support {
-                                end,
-                                kind: SupportKind::Unit(*unit),
-                            });
-                            changed = true;
-                            break;
-                        }
-                    }
-                }
-            }
-        }
-        match out.iter().position(Option::is_none) {
-            Some(l) => out[l] = Some(fallback(&step.units[l])),
-            None => break,
-        }
-    }
-    out.into_iter().flatten().collect()
+    formulation::supports(
+        step.units.len(),
+        |l, e| step.units[l].connection(e).copied(),
+        |l| step.units[l].ground_contact.first().map(|e| End::from(*e)),
+    )
 }
 
 /// A load on a unit: force F (N) at point c (m) and a free moment M (N·m).

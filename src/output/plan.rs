@@ -266,6 +266,11 @@ pub struct PolishSection {
     /// executability section's to say.
     #[serde(default)]
     pub joint_speed_enforced: bool,
+    /// Whether the knot NLPs and polish ran with the static joint torques
+    /// held to `robot.joint_torque` (`limms plan --joint-torque enforce`;
+    /// absent in older plans: false).
+    #[serde(default)]
+    pub joint_torque_enforced: bool,
 }
 
 /// Sizes and timings of the run.

@@ -161,6 +161,7 @@ fn envelope(scenario: Scenario, steps: Vec<Step>) -> Plan {
             iterations: 0,
             coupled_from: None,
             joint_speed_enforced: false,
+            joint_torque_enforced: false,
         },
         stats: Stats {
             mip_solver: String::new(),

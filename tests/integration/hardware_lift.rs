@@ -177,3 +177,46 @@ fn with_the_joint_speed_enforced_the_plan_needs_no_retiming() {
         "{stdout}"
     );
 }
+
+/// `--joint-torque enforce` on the scene with the joint torque limit cut
+/// from 31 to 6 N·m: the default plan holds up to 14.6 N·m, so the planner
+/// must find another one, with every joint's static torque (the links'
+/// weights, the box's force and latch moment) within 6 N·m by the
+/// checker's own statics. It still passes the checker and physics, and
+/// still lifts the box into its goal.
+#[test]
+fn a_tighter_joint_torque_limit_changes_the_plan_and_holds() {
+    const LIMIT: f64 = 6.0;
+    let dir = temp_dir("hardware-lift-joint-torque");
+    let scene = dir.join("hardware-lift-6nm.toml");
+    let toml = limms::scenario::builtin("hardware-lift").unwrap().toml;
+    std::fs::write(&scene, format!("{toml}\n[robot]\njoint_torque = {LIMIT}\n")).unwrap();
+    let worst_torque = |p: &Plan| {
+        let ex = p.check.executability.as_ref().expect("executability");
+        ex.joints.iter().map(|j| j.max_torque).fold(0.0, f64::max)
+    };
+    let plan = |name: &str, extra: &[&str]| {
+        let out = dir.join(name);
+        let args = [
+            &["plan", scene.to_str().unwrap()][..],
+            extra,
+            &["--out", out.to_str().unwrap(), "--quiet"],
+        ]
+        .concat();
+        let (code, stdout, stderr) = limms(&args);
+        assert_eq!(code, 0, "{stdout}{stderr}");
+        limms::output::read_plan(&out.join("plan.json")).unwrap()
+    };
+    let free = plan("reported", &[]);
+    assert!(worst_torque(&free) > LIMIT + 1.0, "{}", worst_torque(&free));
+
+    let p = plan("enforced", &["--joint-torque", "enforce"]);
+    assert!(p.polish.joint_torque_enforced && !free.polish.joint_torque_enforced);
+    assert!(p.check.passed, "{:#?}", p.check.families);
+    assert!(worst_torque(&p) <= LIMIT + 1e-6, "{}", worst_torque(&p));
+    crate::simulate::assert_physics_agrees("hardware-lift", &p);
+    let s = &p.scenario;
+    let last = p.steps.last().unwrap();
+    assert_box_inside_goal(s, last.boxes[0].position, "hardware-lift");
+    assert!(last.boxes[0].position[2] - s.boxes[0].start[2] >= 0.15 - 1e-6);
+}

@@ -866,7 +866,7 @@ fn latched_arm_jacobian_has_full_row_rank_with_parallel_ends() {
 }
 
 /// Every family: `jacobian_rank` keeps only their equality rows.
-const ALL_EQUALITIES: [Family; 10] = Family::ALL;
+const ALL_EQUALITIES: [Family; Family::ALL.len()] = Family::ALL;
 
 /// Four legs, one per side face, each the same leg turned about the
 /// vertical through the box centre. A leg stands on its base (the foot, on

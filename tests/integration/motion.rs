@@ -8,6 +8,8 @@
 use std::f64::consts::PI;
 
 use crate::common::{fixture, limms, temp_dir, FIXTURE};
+use limms::formulation::nlp::KnotState;
+use limms::formulation::StepModes;
 use limms::formulation::{BoxMode, ContactKind, EndName, Target, UnitMode};
 use limms::motion::rotation::{from_quaternion, mul, transpose, Axis, IDENTITY};
 use limms::motion::trajectory::{latch_events, Hermite, LatchAction, LatchTarget, CSV_HEADER};
@@ -387,6 +389,190 @@ fn static_torque_of_a_horizontal_arm_by_hand() {
         }
         // Twists about the horizontal link axis carry no gravity moment here.
         assert!(tau[0].abs() < 1e-12 && tau[5].abs() < 1e-12);
+    }
+}
+
+/// One knot of wide-truck's four units in every support the torques know:
+/// unit 0 an arm on wall anchor 0 with unit 1 chained to its tip, unit 1
+/// holding face 1 of the box (force and latch moment), unit 2 a leg on
+/// face 0 standing on its base, unit 3 free. Each unit's pose comes from
+/// its own joint angles (the latches need not close: only the loads'
+/// arithmetic is compared). Returns the knot's modes and NLP state and the
+/// same knot as a plan step.
+fn four_supports(
+    angles: &[[f64; JOINTS]; 4],
+    forces: [[f64; 3]; 3],
+) -> (StepModes, KnotState, Step) {
+    use limms::formulation::Chain;
+    use limms::model::End;
+    let robot = Robot::default();
+    let mut state = KnotState {
+        box_position: vec![[1.0, 0.2, 0.4]],
+        box_velocity: vec![[0.0; 3]],
+        ..KnotState::default()
+    };
+    let mut units = Vec::new();
+    for (l, a) in angles.iter().enumerate() {
+        let yaw = 0.7 * l as f64;
+        let (c, s) = (yaw.cos(), yaw.sin());
+        let base = Pose {
+            position: [0.3 * l as f64, -0.4, 0.2],
+            rotation: [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
+        };
+        let mut a = *a;
+        (a[0], a[5]) = (0.0, 0.0);
+        let frames = forward_kinematics(&robot, &base, &a);
+        let column = |k: usize, i: usize| std::array::from_fn(|r| frames[k].rotation[r][i]);
+        state
+            .points
+            .push(std::array::from_fn(|j| frames[j].position));
+        state.axes.push(std::array::from_fn(|k| column(k, 0)));
+        state.bends.push(std::array::from_fn(|k| column(k, 2)));
+        units.push(UnitState {
+            mode: [
+                UnitMode::Arm,
+                UnitMode::AddArm,
+                UnitMode::Leg,
+                UnitMode::Free,
+            ][l],
+            frames,
+            connections: Vec::new(),
+            ground_contact: Vec::new(),
+        });
+    }
+    let arm_face = Target::BoxAnchor {
+        box_index: 0,
+        face: 1,
+        contact: ContactKind::Arm,
+    };
+    let leg_face = Target::BoxAnchor {
+        box_index: 0,
+        face: 0,
+        contact: ContactKind::Leg,
+    };
+    let connect = |end: EndName, to: Target| Connection { end, to };
+    units[0].connections = vec![
+        connect(EndName::Base, Target::WallAnchor { anchor: 0 }),
+        connect(
+            EndName::Tip,
+            Target::Unit {
+                unit: 1,
+                end: EndName::Base,
+            },
+        ),
+    ];
+    units[1].connections = vec![
+        connect(
+            EndName::Base,
+            Target::Unit {
+                unit: 0,
+                end: EndName::Tip,
+            },
+        ),
+        connect(EndName::Tip, arm_face),
+    ];
+    units[2].connections = vec![connect(EndName::Tip, leg_face)];
+    units[2].ground_contact = vec![EndName::Base];
+    units[3].ground_contact = vec![EndName::Base];
+    state.forces.insert((0, 1, 1), forces[0]);
+    state.forces.insert((0, 0, 2), forces[1]);
+    state.latch_moments.insert((0, 1), forces[2]);
+    let step = Step {
+        index: 1,
+        time: 1.0,
+        dt: None,
+        boxes: vec![BoxState {
+            position: state.box_position[0],
+            velocity: [0.0; 3],
+            mode: BoxMode::Manipulated,
+            region: "truck".into(),
+        }],
+        units,
+        forces: vec![
+            ContactForce {
+                box_index: 0,
+                face: 1,
+                unit: 1,
+                kind: ContactKind::Arm,
+                force: forces[0],
+                latch_moment: Some(forces[2]),
+            },
+            ContactForce {
+                box_index: 0,
+                face: 0,
+                unit: 2,
+                kind: ContactKind::Leg,
+                force: forces[1],
+                latch_moment: None,
+            },
+        ],
+        sub_knot: None,
+    };
+    let modes = StepModes {
+        box_modes: vec![BoxMode::Manipulated],
+        box_regions: vec![0],
+        box_path_regions: vec![Some(0)],
+        box_pair_sides: Vec::new(),
+        unit_modes: step.units.iter().map(|u| u.mode).collect(),
+        point_regions: vec![[0; 8]; 4],
+        ground_contact: vec![[false; 2], [false; 2], [true, false], [true, false]],
+        wall: vec![(0, End::Base, 0)],
+        box_anchor: vec![
+            (1, End::Tip, 0, 1, ContactKind::Arm),
+            (2, End::Tip, 0, 0, ContactKind::Leg),
+        ],
+        opening: Vec::new(),
+        chains: vec![Chain {
+            leader: 0,
+            leader_end: End::Tip,
+            follower: 1,
+            follower_end: End::Base,
+            kind: ContactKind::Arm,
+        }],
+    };
+    (modes, state, step)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// The NLP's joint torques (`--joint-torque enforce`: τ_k = a_k·M_k
+    /// with M_k an auxiliary vector tied to the loads beyond joint k) are
+    /// the torques `limms check` reports, in every kind of support and
+    /// through a chain, and a knot written from a state puts M_k at its
+    /// loads.
+    #[test]
+    fn the_nlp_holds_the_torques_the_checker_reports(
+        a in proptest::array::uniform4(proptest::array::uniform6(-3.1f64..3.1)),
+        f in proptest::array::uniform3(proptest::array::uniform3(-20.0f64..20.0)),
+    ) {
+        use limms::formulation::nlp::NlpBuilder;
+        let s = limms::scenario::Scenario::load("wide-truck").unwrap();
+        let world = limms::model::World::new(&s);
+        let (modes, state, step) = four_supports(&a, f);
+        let mut nb = NlpBuilder::new(&s, &world);
+        nb.joint_torque = true;
+        let k = nb.add_knot(1, &modes, &state);
+        let kv = nb.knots[k].clone();
+        let mut x = nb.model.initial.clone();
+        kv.write(&state, &[], &mut x);
+        let checked = joint_torques(&s.robot, s.limits.gravity, &step);
+        for (l, unit) in kv.joint_moments.iter().enumerate() {
+            prop_assert_eq!(unit.len(), JOINTS);
+            for jm in unit {
+                let m: [f64; 3] = std::array::from_fn(|c| x[jm.moment[c].index()]);
+                let axis = match s.robot.joint_axes[jm.joint - 1] {
+                    JointAxis::Twist => state.axes[l][jm.joint],
+                    JointAxis::Bend => state.bends[l][jm.joint],
+                };
+                let tau = (axis[0] * m[0] + axis[1] * m[1] + axis[2] * m[2]).abs();
+                let want = checked[l][jm.joint - 1];
+                prop_assert!(
+                    (tau - want).abs() < 1e-9 * (1.0 + want),
+                    "unit {} joint {}: NLP {} vs checker {}", l, jm.joint, tau, want
+                );
+            }
+        }
     }
 }
 

@@ -187,6 +187,17 @@ fn heavy_box_plan_climbs_the_step_on_four_legs() {
     let last = p.steps.len() - 1;
     assert!(z(last) > z(0) + 0.3, "{name}: the box did not climb");
     assert_put_down_in_the_goal(name, &s, &p);
+    // Planned with `--joint-torque enforce`: every joint's static torque,
+    // by the checker's statics, within the motors' limit (the plan of the
+    // same model without it held 58 N·m).
+    assert!(p.polish.joint_torque_enforced, "{name}");
+    let worst = p
+        .steps
+        .iter()
+        .flat_map(|st| limms::motion::joint_torques(&s.robot, s.limits.gravity, st))
+        .flatten()
+        .fold(0.0, f64::max);
+    assert!(worst <= s.robot.joint_torque + 1e-6, "{name}: {worst} N·m");
 }
 
 /// Exp. 2: a wall-anchored arm holds the box first (it stands against the
