@@ -166,10 +166,11 @@ fn plan_until(
         let checked = (pol.failed_knot.is_none()
             && pol.max_violation_after() <= settings.check_tolerance)
             .then(|| {
-                let clock = Instant::now();
-                let plan = with_sub_knots(assemble(s, o, &pol, None), &settings.polish);
-                polish_seconds += clock.elapsed().as_secs_f64();
-                plan
+                with_sub_knots(
+                    assemble(s, o, &pol, None),
+                    &settings.polish,
+                    &mut polish_seconds,
+                )
             });
         let feasible = checked
             .as_ref()
@@ -252,11 +253,7 @@ fn plan_until(
                 step.sub_knot = sub;
             }
         }
-        None => {
-            let clock = Instant::now();
-            plan = with_sub_knots(plan, &settings.polish);
-            polish_seconds += clock.elapsed().as_secs_f64();
-        }
+        None => plan = with_sub_knots(plan, &settings.polish, &mut polish_seconds),
     }
     plan.stats = Stats {
         mip_solver: mip_backend.name().into(),
@@ -280,11 +277,13 @@ fn plan_until(
 /// The sub-knot of every step of a plan (`None` where a step has none).
 type SubKnots = Vec<Option<crate::output::plan::SubKnot>>;
 
-/// `plan` with its mid-step sub-knots ([`crate::sub_knots::add_sub_knots`]);
-/// a plan they cannot be computed for (not well formed) is returned as it
-/// is, for the checker to judge.
-fn with_sub_knots(mut plan: Plan, settings: &NlpSettings) -> Plan {
+/// `plan` with its mid-step sub-knots ([`crate::sub_knots::add_sub_knots`]),
+/// their seconds added to `seconds`; a plan they cannot be computed for
+/// (not well formed) is returned as it is, for the checker to judge.
+fn with_sub_knots(mut plan: Plan, settings: &NlpSettings, seconds: &mut f64) -> Plan {
+    let clock = Instant::now();
     let _ = crate::sub_knots::add_sub_knots(&mut plan, settings);
+    *seconds += clock.elapsed().as_secs_f64();
     plan
 }
 
@@ -443,15 +442,12 @@ pub fn assemble(
             .collect();
         let units = (0..s.units.count)
             .map(|l| {
-                let mut contact: Vec<EndName> = Vec::new();
-                if modes.ground_contact[l][0]
-                    || modes.unit_modes[l] == crate::formulation::UnitMode::Free
-                {
-                    contact.push(EndName::Base);
-                }
-                if modes.ground_contact[l][1] {
-                    contact.push(EndName::Tip);
-                }
+                let on_floor = modes.on_floor(l);
+                let contact: Vec<EndName> = crate::model::End::BOTH
+                    .into_iter()
+                    .filter(|e| on_floor[e.index()])
+                    .map(EndName::from)
+                    .collect();
                 UnitState {
                     mode: modes.unit_modes[l],
                     frames: frames_of(st, l),

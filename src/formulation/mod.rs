@@ -294,18 +294,19 @@ impl StepModes {
         None
     }
 
-    /// The end of unit `l` that stands on a floor: the base of a free unit
-    /// (it rolls on it) or of a unit in ground contact there, else the tip
-    /// in ground contact.
+    /// Whether each end (base, tip) of unit `l` stands on a floor: its
+    /// ground contacts, and the base of a free unit, which rolls on it.
+    pub fn on_floor(&self, l: usize) -> [bool; 2] {
+        let mut on = self.ground_contact.get(l).copied().unwrap_or([false; 2]);
+        on[0] |= self.unit_modes.get(l) == Some(&UnitMode::Free);
+        on
+    }
+
+    /// The first end of unit `l` on a floor ([`StepModes::on_floor`]), the
+    /// base before the tip.
     pub fn ground_end(&self, l: usize) -> Option<End> {
-        let contact = self.ground_contact.get(l).copied().unwrap_or([false; 2]);
-        if contact[0] || self.unit_modes.get(l) == Some(&UnitMode::Free) {
-            Some(End::Base)
-        } else if contact[1] {
-            Some(End::Tip)
-        } else {
-            None
-        }
+        let on = self.on_floor(l);
+        End::BOTH.into_iter().find(|e| on[e.index()])
     }
 
     /// The supported end of every unit ([`supports`]).

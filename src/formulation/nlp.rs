@@ -744,10 +744,7 @@ impl<'a> NlpBuilder<'a> {
             }
         }
         for l in 0..s.units.count {
-            let mut on_floor = modes.ground_contact[l];
-            if modes.unit_modes[l] == UnitMode::Free {
-                on_floor[0] = true;
-            }
+            let on_floor = modes.on_floor(l);
             for j in 0..FRAMES {
                 let p = vec3(kv.points[l][j]);
                 let r = modes.point_regions[l][j];
