@@ -1101,8 +1101,35 @@ impl Builder<'_> {
         let vp = self.s.limits.point_speed;
         let vg = self.s.limits.ground_speed;
         let span = self.span();
+        // Ends whose twist joint turns the end link's neighbour about their
+        // common axis: the two links stay collinear, so the frame between
+        // them is the fixed-ratio point of the two beside it.
+        let collinear: Vec<[usize; 3]> = End::BOTH
+            .into_iter()
+            .filter(|e| {
+                let joint = match e {
+                    End::Base => 1,
+                    End::Tip => LINKS - 1,
+                };
+                crate::model::joint_is_twist(&self.s.robot, joint)
+            })
+            .map(|e| {
+                let (end, inner) = (e.frame(), e.inner_frame());
+                [end, inner, 2 * inner - end]
+            })
+            .collect();
         for l in 0..l_n {
             for t in 0..t_n {
+                for &[end, inner, next] in &collinear {
+                    // p_inner = (ℓ_next·p_end + ℓ_end·p_next) / (ℓ_end + ℓ_next).
+                    let (len_end, len_next) = (lengths[end.min(inner)], lengths[inner.min(next)]);
+                    let p = &self.v.point[l][t];
+                    for k in 0..3 {
+                        let e = len_next * Expr::from(p[end][k]) + len_end * Expr::from(p[next][k])
+                            - (len_end + len_next) * Expr::from(p[inner][k]);
+                        self.m.eq(e);
+                    }
+                }
                 for (j, &len) in lengths.iter().enumerate().take(LINKS) {
                     let (a, b) = (self.v.point[l][t][j], self.v.point[l][t][j + 1]);
                     for d in directions() {

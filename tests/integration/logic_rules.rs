@@ -1241,3 +1241,30 @@ fn continuity_applies_to_box_anchors_and_chains() {
         ],
     );
 }
+
+/// A twist joint next to an end (joints 1 and 6) turns its link about the
+/// end link's axis, so the two links stay collinear: with the base latched
+/// to w1, frame 2 sits on the anchor's normal line, ℓ0 + ℓ1 = 0.124 m out.
+/// The MIP's link polytopes alone would let frame 2 swing 0.074 m about
+/// frame 1 (here to (0.11, 0.03, 0.3), 0.067 m from it), which no pose
+/// reaches: light-box's MIP held a latched box 2.8 cm below where its
+/// arm's frame 2 had to be.
+#[test]
+fn twist_end_links_stay_collinear() {
+    let s = base(1);
+    let frame_2_at = |p: [f64; 3]| {
+        move |v: &MipVars| {
+            let mut f = arm_on_wall(v, T, 0, Base, W1);
+            f.extend((0..3).map(|k| (v.point[0][T][2][k], p[k])));
+            f
+        }
+    };
+    let off_line = frame_2_at([0.11, 0.03, 0.3]);
+    let on_line = frame_2_at([0.124, 0.0, 0.3]);
+    check_pairs(
+        "twist end links collinear",
+        &s,
+        &[("frame 2 off the normal line", &off_line)],
+        &[("frame 2 on the normal line", &on_line)],
+    );
+}
