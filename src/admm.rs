@@ -621,12 +621,14 @@ fn fixed_modes(model: &crate::solve::MipModel, x: &[f64]) -> crate::solve::MipMo
 }
 
 /// The error of a MIP solve that returned no point: infeasibility (with the
-/// model's size) in the first iteration, a solver failure otherwise.
+/// model's size) in the first iteration, a solver failure otherwise (one
+/// stopped by its `time_limit` says so, and how to raise it).
 fn mip_error(
     mip: &MipFormulation,
     backend: &dyn MipBackend,
     sol: &crate::solve::MipSolution,
     it: usize,
+    time_limit: f64,
 ) -> Error {
     match sol.status {
         MipStatus::Infeasible | MipStatus::InfeasibleOrUnbounded if it == 0 => {
@@ -642,6 +644,13 @@ fn mip_error(
                 ),
             })
         }
+        MipStatus::TimeLimitNoSolution => Error::Solver {
+            solver: backend.name().into(),
+            stage: format!(
+                "ADMM iteration {it} MIP, stopped by its {time_limit} s time limit before any solution (`--time-limit SECONDS` raises it)"
+            ),
+            status: sol.status.to_string(),
+        },
         ref st => Error::Solver {
             solver: backend.name().into(),
             stage: format!("ADMM iteration {it} MIP"),
@@ -670,9 +679,10 @@ fn until_first_solution(settings: &MipSettings) -> MipSettings {
 /// A start for the first MIP from the smallest team that can do the job:
 /// the MIP with units k.. parked, for k from [`crate::precheck::seed_team`]
 /// (the smallest team the pre-checks allow, raised to what a first lift
-/// needs) up to one less than the whole team. Each team is tried by a direct
-/// search for a first solution and, when that finds none, by relax-and-fix
-/// over its knots (with `relax`'s window, whatever the model's size).
+/// needs) up to one less than the whole team. Each team is tried by
+/// relax-and-fix over its knots (with `relax`'s window, whatever the
+/// model's size; each window ends on its first solution, not on the clock)
+/// and, when that finds none, by a direct search for a first solution.
 /// Returns the first solution (a feasible point of the full MIP, as parked
 /// units are merely idle) and the seconds spent.
 fn seed_from_smaller_team(
@@ -684,23 +694,13 @@ fn seed_from_smaller_team(
     stop: &std::sync::atomic::AtomicBool,
 ) -> (Option<Vec<f64>>, f64) {
     let mut seconds = 0.0;
+    let debug = std::env::var_os("LIMMS_DEBUG").is_some();
     for k in crate::precheck::seed_team(s)..s.units.count {
         if stop.load(std::sync::atomic::Ordering::Relaxed) {
             break;
         }
         let mut parked = mip.clone();
         parked.park_units(k);
-        let sol = backend.solve(&parked.model, None, &until_first_solution(settings));
-        seconds += sol.seconds;
-        if std::env::var_os("LIMMS_DEBUG").is_some() {
-            eprintln!(
-                "seed with {k} of {} units: {} in {:.1} s",
-                s.units.count, sol.status, sol.seconds
-            );
-        }
-        if let Some(x) = sol.values {
-            return (Some(x), seconds);
-        }
         if let Some(rf) = relax {
             let out = relax_and_fix(
                 &parked.model,
@@ -711,7 +711,7 @@ fn seed_from_smaller_team(
                 stop,
             );
             seconds += out.seconds;
-            if std::env::var_os("LIMMS_DEBUG").is_some() {
+            if debug {
                 eprintln!(
                     "seed with {k} of {} units by relax-and-fix, {} knot(s) per window: {} after {} solve(s) in {:.1} s",
                     s.units.count, rf.window, out.status, out.solves, out.seconds
@@ -720,6 +720,26 @@ fn seed_from_smaller_team(
             if let Some(x) = out.values {
                 return (Some(x), seconds);
             }
+            if matches!(
+                out.status,
+                MipStatus::Infeasible | MipStatus::InfeasibleOrUnbounded
+            ) {
+                // Only its first window (merged down from later ones) ends
+                // infeasible, and it relaxes the team's MIP: this team
+                // cannot do the job.
+                continue;
+            }
+        }
+        let sol = backend.solve(&parked.model, None, &until_first_solution(settings));
+        seconds += sol.seconds;
+        if debug {
+            eprintln!(
+                "seed with {k} of {} units: {} in {:.1} s",
+                s.units.count, sol.status, sol.seconds
+            );
+        }
+        if let Some(x) = sol.values {
+            return (Some(x), seconds);
         }
     }
     (None, seconds)
@@ -879,9 +899,9 @@ pub fn run(
                 } else if stopped().is_some() && last_candidate.is_some() {
                     break 'iterations;
                 } else {
-                    return Err(
-                        stopped().unwrap_or_else(|| mip_error(mip, mip_backend, &first, it))
-                    );
+                    return Err(stopped().unwrap_or_else(|| {
+                        mip_error(mip, mip_backend, &first, it, settings.first_mip.time_limit)
+                    }));
                 }
             }
             let search = rows_added
@@ -935,7 +955,13 @@ pub fn run(
             }
             mip_total += sol.seconds;
             let Some(x) = sol.values.clone() else {
-                return Err(mip_error(mip, mip_backend, &sol, it));
+                return Err(mip_error(
+                    mip,
+                    mip_backend,
+                    &sol,
+                    it,
+                    settings.mip.time_limit,
+                ));
             };
             // Lazy rows: the planar-arm rows this solution breaks join the model
             // and the MIP step runs again, from a new first solution (x breaks

@@ -198,6 +198,12 @@ fn the_cli_exits_4_on_a_solver_failure() {
         stderr.contains("cbc failed in ADMM iteration 0 MIP"),
         "{stderr}"
     );
+    // Stopped by the clock before any point: the message says which limit
+    // and how to raise it.
+    assert!(
+        stderr.contains("0.01 s time limit") && stderr.contains("--time-limit SECONDS"),
+        "{stderr}"
+    );
     assert!(!dir.join("plan.json").exists());
 }
 
