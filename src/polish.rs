@@ -19,7 +19,7 @@
 use crate::admm::AdmmOutcome;
 use crate::formulation::nlp::{held_end_links, joint_cos_sin, KnotState, NlpBuilder};
 use crate::formulation::{BoxMode, Family, StepModes, UnitMode};
-use crate::model::{World, LINKS};
+use crate::model::{World, FRAMES, LINKS};
 use crate::scenario::Scenario;
 use crate::solve::{CompiledNlp, GiveUp, NlpBackend, NlpModel, NlpSettings, NlpStatus};
 
@@ -206,6 +206,41 @@ fn align_joints(
             st.bends[l] = turned;
         }
     }
+}
+
+/// `st` with unit `l`'s middle links (frames 2 to 5) turned by π about the
+/// line through frames 2 and 5: the same end links and the other elbow, as
+/// a reflection of the middle frames in the unit's plane. Every bend axis
+/// turns to −z, so each joint keeps its shared axis. `None` when the
+/// middle joints (2–5) do not all bend (the turn would not keep their
+/// axes shared) or frames 2 and 5 coincide.
+fn other_elbow(s: &Scenario, st: &KnotState, l: usize) -> Option<KnotState> {
+    let (a, b) = (2, FRAMES - 3);
+    if (a..=b).any(|j| crate::model::joint_is_twist(&s.robot, j)) {
+        return None;
+    }
+    let pts = &st.points[l];
+    let d = crate::model::sub(pts[b], pts[a]);
+    let len = crate::model::dot(d, d).sqrt();
+    if len < 1e-6 {
+        return None;
+    }
+    let u = d.map(|c| c / len);
+    // v ↦ 2(u·v)u − v: the half turn about u.
+    let turn = |v: [f64; 3]| {
+        let k = 2.0 * crate::model::dot(u, v);
+        [k * u[0] - v[0], k * u[1] - v[1], k * u[2] - v[2]]
+    };
+    let mut out = st.clone();
+    for j in a + 1..b {
+        let r = turn(crate::model::sub(pts[j], pts[a]));
+        out.points[l][j] = [pts[a][0] + r[0], pts[a][1] + r[1], pts[a][2] + r[2]];
+    }
+    for k in a..b {
+        out.axes[l][k] = turn(st.axes[l][k]);
+    }
+    out.bends[l] = st.bends[l].map(|z| z.map(|c| -c));
+    Some(out)
 }
 
 /// Adds Σ ‖p − p_target‖² over every joint point of knot `k` to the objective.
@@ -396,11 +431,19 @@ pub fn polish(
             attempts.push(cold(from_prev.clone(), g.clone()));
             attempts.push(cold(from_prev.clone(), from_prev));
         }
-        // Last resort: the LP's own (relaxed-kinematics) points as start and target.
+        // Then the LP's own (relaxed-kinematics) points as start and target.
         let mut from_lp = admm.mip_states[t].clone();
         from_lp.box_velocity = g.box_velocity.clone();
         from_lp.planes = g.planes.clone();
         attempts.push(cold(from_lp.clone(), from_lp));
+        // Last, the ADMM pose with one held unit's other elbow: a chain
+        // folded the wrong way (down against a floor, say) is a local
+        // minimum that no start near it leaves.
+        for l in (0..s.units.count).filter(|&l| modes.unit_modes[l] != UnitMode::Free) {
+            if let Some(turned) = other_elbow(s, &g, l) {
+                attempts.push(cold(turned.clone(), turned));
+            }
+        }
         let mut best: Option<(f64, KnotState, NlpStatus)> = None;
         let mut attempts = std::collections::VecDeque::from(attempts);
         let mut restarts = 0;
@@ -666,4 +709,71 @@ fn polish_tail(
         nb.model.initial = sol.x;
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// throwing's knot-2 arm, folded up (the committed plan's pose): base
+    /// on the box's −x face at (0.4, 0, 0.15), tip on the wall at
+    /// (0, 0, 0.3).
+    fn folded_up() -> KnotState {
+        let mut st = KnotState {
+            points: vec![[
+                [0.4, 0.0, 0.15],
+                [0.35, 0.0, 0.15],
+                [0.276, 0.0, 0.15],
+                [0.306, 0.0, 0.479],
+                [0.342, 0.0, 0.548],
+                [0.124, 0.0, 0.3],
+                [0.05, 0.0, 0.3],
+                [0.0, 0.0, 0.3],
+            ]],
+            ..KnotState::default()
+        };
+        st.derive_rotations();
+        st
+    }
+
+    #[test]
+    fn the_other_elbow_keeps_the_end_links_and_every_link_length() {
+        let s = Scenario::load("throwing").unwrap();
+        let st = folded_up();
+        let turned = other_elbow(&s, &st, 0).expect("the default robot's middle joints bend");
+        let (p, q) = (&st.points[0], &turned.points[0]);
+        for j in [0, 1, 2, 5, 6, 7] {
+            assert_eq!(p[j], q[j], "frame {j} moved");
+        }
+        let dist = |a: [f64; 3], b: [f64; 3]| {
+            crate::model::dot(crate::model::sub(a, b), crate::model::sub(a, b)).sqrt()
+        };
+        for k in 0..LINKS {
+            assert!(
+                (dist(p[k], p[k + 1]) - dist(q[k], q[k + 1])).abs() < 1e-12,
+                "link {k}"
+            );
+            let (x, z) = (turned.axes[0][k], turned.bends[0][k]);
+            assert!(crate::model::dot(x, z).abs() < 1e-12, "link {k}: x·z");
+            assert_eq!(z, st.bends[0][k].map(|c| -c), "link {k}: bend axis");
+        }
+        // Frames 3 and 4 mirrored in the unit's plane (y = 0) across the
+        // line through frames 2 and 5: the fold now points down and back.
+        assert!(q[3][1].abs() < 1e-12 && q[4][1].abs() < 1e-12);
+        assert!(dist(p[3], q[3]) > 0.3, "frame 3 stayed at {:?}", q[3]);
+        let u = crate::model::sub(p[5], p[2]);
+        let side = |r: [f64; 3]| {
+            let w = crate::model::sub(r, p[2]);
+            u[0] * w[2] - u[2] * w[0]
+        };
+        assert!(
+            side(p[3]) * side(q[3]) < 0.0,
+            "frame 3 on the same side of the line"
+        );
+        // Turned twice, the pose is the one it started from.
+        let back = other_elbow(&s, &turned, 0).unwrap();
+        for j in 0..FRAMES {
+            assert!(dist(back.points[0][j], p[j]) < 1e-12, "frame {j}");
+        }
+    }
 }
