@@ -444,6 +444,25 @@ pub fn polish(
                 attempts.push(cold(turned.clone(), turned));
             }
         }
+        if t > 0 && enforce {
+            // With the joint speeds held, a held unit whose other elbow is
+            // nearer the previous knot's joints starts there first: the
+            // knot NLPs of ADMM do not see the speed limit and may flip an
+            // elbow between knots (hardware-lift's knot 5).
+            let prev = &states[t - 1];
+            let travel = |st: &KnotState, l: usize| {
+                let axes = (&st.axes[l], &st.bends[l]);
+                joint_travel(s, prev, axes, &admm.modes[t - 1], modes, l)
+            };
+            for l in (0..s.units.count).filter(|&l| modes.unit_modes[l] != UnitMode::Free) {
+                if let Some(mut turned) = other_elbow(s, &g, l) {
+                    align_joints(s, prev, &admm.modes[t - 1], modes, &mut turned);
+                    if travel(&turned, l) < travel(&g, l) {
+                        attempts.insert(0, cold(turned.clone(), turned));
+                    }
+                }
+            }
+        }
         let mut best: Option<(f64, KnotState, NlpStatus)> = None;
         let mut attempts = std::collections::VecDeque::from(attempts);
         let mut restarts = 0;

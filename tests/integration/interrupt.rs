@@ -9,17 +9,23 @@ use std::time::{Duration, Instant};
 use crate::common::{assert_no_temp_files, temp_dir};
 
 /// tests/fixtures/scenario-logic.toml with its goal required and raised
-/// (box centre z in [0.9, 1.05]: the box must be lifted) and one knot more
+/// (box centre z in [0.75, 1.05]: the box must be lifted) and one knot more
 /// (T = 4: a plan ends at rest, so a box still at rest at knot 1 cannot
 /// rise in a last step that ends with v = 0), written to `dir`: its first
 /// ADMM iterate does not pass the checker (polish leaves knot 1 infeasible
-/// and its coupled tail stops at 2.1e-4), and an iteration takes a few
-/// seconds.
+/// and its coupled tail gives up at 1.6e-2; the third iterate plans), and
+/// an iteration takes a few seconds.
 fn lift_variant(dir: &std::path::Path) -> std::path::PathBuf {
+    lift_variant_with(dir, 2)
+}
+
+/// [`lift_variant`] with connections kept for `continuity` knots.
+fn lift_variant_with(dir: &std::path::Path, continuity: usize) -> std::path::PathBuf {
     let text = include_str!("../fixtures/scenario-logic.toml")
         .replace("horizon = 3", "horizon = 4")
+        .replace("continuity = 2", &format!("continuity = {continuity}"))
         .replace("required = false", "required = true")
-        .replace("min = [0.4, -0.3, 0.0]", "min = [0.4, -0.3, 0.75]")
+        .replace("min = [0.4, -0.3, 0.0]", "min = [0.4, -0.3, 0.6]")
         .replace("max = [1.0, 0.3, 0.6]", "max = [1.0, 0.3, 1.2]");
     std::fs::create_dir_all(dir).unwrap();
     let path = dir.join("lift.toml");
@@ -129,14 +135,14 @@ fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
 
 /// `bench --compare paper --max-time`: runs cut by the budget are labelled
 /// `time budget` in the table and the JSON, and a ratio of runs that made no
-/// plan says so. (The lift variant of the tiny logic-seed scenario needs
-/// more than its first iteration to plan in both configurations, so 0.1 s
-/// cuts both runs after it.)
+/// plan says so. (The lift variant of the tiny logic-seed scenario, its
+/// connections kept for one knot, needs more than its first iteration to
+/// plan in both configurations, so 0.1 s cuts both runs after it.)
 #[test]
 fn bench_reports_runs_cut_by_their_time_budget() {
     let dir = temp_dir("bench-max-time");
     let json = dir.join("bench.json");
-    let scenario = lift_variant(&dir);
+    let scenario = lift_variant_with(&dir, 1);
     let (code, stdout, stderr) = crate::common::limms(&[
         "bench",
         scenario.to_str().unwrap(),
@@ -154,13 +160,17 @@ fn bench_reports_runs_cut_by_their_time_budget() {
     assert_eq!(runs.len(), 2);
     for r in runs {
         assert_eq!(r["status"], "time_budget", "{r}");
-        assert_eq!(r["iterations"], 1, "{r}");
-        assert!(
-            r["reason"]
-                .as_str()
-                .is_some_and(|w| w.starts_with("stopped after 1 ADMM iteration(s)")),
-            "{r}"
-        );
+        // Cut after its first iteration, or (limms's, whose smaller-team
+        // seed is searched window by window) before its first MIP solution.
+        let why = r["reason"].as_str().unwrap_or_default();
+        match r["iterations"].as_u64() {
+            Some(1) => assert!(why.starts_with("stopped after 1 ADMM iteration(s)"), "{r}"),
+            Some(0) => assert!(
+                why.starts_with("time budget spent before there was any plan"),
+                "{r}"
+            ),
+            _ => panic!("more than one iteration in 0.1 s: {r}"),
+        }
     }
     let ratio = &report["ratios"][0];
     assert_eq!(ratio["paper"], "time_budget");
