@@ -439,10 +439,12 @@ pub fn polish(
         // Last, the ADMM pose with one held unit's other elbow: a chain
         // folded the wrong way (down against a floor, say) is a local
         // minimum that no start near it leaves.
-        for l in (0..s.units.count).filter(|&l| modes.unit_modes[l] != UnitMode::Free) {
-            if let Some(turned) = other_elbow(s, &g, l) {
-                attempts.push(cold(turned.clone(), turned));
-            }
+        let elbows: Vec<(usize, KnotState)> = (0..s.units.count)
+            .filter(|&l| modes.unit_modes[l] != UnitMode::Free)
+            .filter_map(|l| other_elbow(s, &g, l).map(|turned| (l, turned)))
+            .collect();
+        for (_, turned) in &elbows {
+            attempts.push(cold(turned.clone(), turned.clone()));
         }
         if t > 0 && enforce {
             // With the joint speeds held, a held unit whose other elbow is
@@ -454,12 +456,10 @@ pub fn polish(
                 let axes = (&st.axes[l], &st.bends[l]);
                 joint_travel(s, prev, axes, &admm.modes[t - 1], modes, l)
             };
-            for l in (0..s.units.count).filter(|&l| modes.unit_modes[l] != UnitMode::Free) {
-                if let Some(mut turned) = other_elbow(s, &g, l) {
-                    align_joints(s, prev, &admm.modes[t - 1], modes, &mut turned);
-                    if travel(&turned, l) < travel(&g, l) {
-                        attempts.insert(0, cold(turned.clone(), turned));
-                    }
+            for (l, mut turned) in elbows {
+                align_joints(s, prev, &admm.modes[t - 1], modes, &mut turned);
+                if travel(&turned, l) < travel(&g, l) {
+                    attempts.insert(0, cold(turned.clone(), turned));
                 }
             }
         }
