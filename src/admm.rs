@@ -730,6 +730,9 @@ fn seed_from_smaller_team(
                 continue;
             }
         }
+        // Searched even after a stop that cut relax-and-fix short: a spent
+        // time budget ends the run after its iteration in progress, and
+        // iteration 0 needs a first solution.
         let sol = backend.solve(&parked.model, None, &until_first_solution(settings));
         seconds += sol.seconds;
         if debug {
