@@ -1094,7 +1094,8 @@ impl Builder<'_> {
     }
 
     /// Valid relaxations of the NLP kinematics: ‖p[j+1] − p[j]‖ ≤ ℓ_j (13
-    /// directions, outer), point speeds between knots, ground speed of free units.
+    /// directions, outer), point speeds between knots, ground speed of free
+    /// units; and one exact part, the collinear end links of twist end joints.
     fn kinematic_relaxations(&mut self) {
         let (t_n, l_n) = (self.horizon, self.units());
         let lengths = self.s.robot.link_lengths.clone();
