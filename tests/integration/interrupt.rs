@@ -137,7 +137,8 @@ fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
 /// `time budget` in the table and the JSON, and a ratio of runs that made no
 /// plan says so. (The lift variant of the tiny logic-seed scenario, its
 /// connections kept for one knot, needs more than its first iteration to
-/// plan in both configurations, so 0.1 s cuts both runs after it.)
+/// plan in both configurations, so 0.1 s cuts both runs: after their first
+/// iteration, or before their first MIP solution.)
 #[test]
 fn bench_reports_runs_cut_by_their_time_budget() {
     let dir = temp_dir("bench-max-time");
@@ -160,8 +161,7 @@ fn bench_reports_runs_cut_by_their_time_budget() {
     assert_eq!(runs.len(), 2);
     for r in runs {
         assert_eq!(r["status"], "time_budget", "{r}");
-        // Cut after its first iteration, or (limms's, whose smaller-team
-        // seed is searched window by window) before its first MIP solution.
+        // Cut after its first iteration, or before its first MIP solution.
         let why = r["reason"].as_str().unwrap_or_default();
         match r["iterations"].as_u64() {
             Some(1) => assert!(why.starts_with("stopped after 1 ADMM iteration(s)"), "{r}"),
