@@ -215,10 +215,10 @@ fn align_joints(
 /// middle joints (2–5) do not all bend (the turn would not keep their
 /// axes shared) or frames 2 and 5 coincide.
 fn other_elbow(s: &Scenario, st: &KnotState, l: usize) -> Option<KnotState> {
-    let (a, b) = (2, FRAMES - 3);
-    if (a..=b).any(|j| crate::model::joint_is_twist(&s.robot, j)) {
+    if !crate::model::middle_joints_bend(&s.robot) {
         return None;
     }
+    let (a, b) = (2, FRAMES - 3);
     let pts = &st.points[l];
     let d = crate::model::sub(pts[b], pts[a]);
     let len = crate::model::dot(d, d).sqrt();

@@ -262,7 +262,7 @@ impl MipFormulation {
     /// face centre p_B + o_s), the two lines are coplanar:
     /// (p_B + o_s − a_w)·(n_w × n_s) = 0, active when z_W + z_S − 1 = 1.
     fn planar_arm_rows(&self, s: &Scenario, w: usize, b: usize, face: usize) -> Vec<(Expr, Expr)> {
-        let planar = (2..=5).all(|j| !crate::model::joint_is_twist(&s.robot, j));
+        let planar = crate::model::middle_joints_bend(&s.robot);
         let a = &s.anchors[w];
         let n = crate::model::cross(a.normal, FACE_NORMALS[face]);
         let len = crate::model::dot(n, n).sqrt();
@@ -1102,18 +1102,13 @@ impl Builder<'_> {
         let vp = self.s.limits.point_speed;
         let vg = self.s.limits.ground_speed;
         let span = self.span();
-        // Ends whose twist joint turns the end link's neighbour about their
-        // common axis: the two links stay collinear, so the frame between
-        // them is the fixed-ratio point of the two beside it.
+        // Ends whose twist joint (at the end's inner frame) turns the end
+        // link's neighbour about their common axis: the two links stay
+        // collinear, so the frame between them is the fixed-ratio point of
+        // the two beside it.
         let collinear: Vec<[usize; 3]> = End::BOTH
             .into_iter()
-            .filter(|e| {
-                let joint = match e {
-                    End::Base => 1,
-                    End::Tip => LINKS - 1,
-                };
-                crate::model::joint_is_twist(&self.s.robot, joint)
-            })
+            .filter(|e| crate::model::joint_is_twist(&self.s.robot, e.inner_frame()))
             .map(|e| {
                 let (end, inner) = (e.frame(), e.inner_frame());
                 [end, inner, 2 * inner - end]

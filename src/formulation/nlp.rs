@@ -243,8 +243,7 @@ pub fn held_end_links(
     End::BOTH
         .into_iter()
         .filter(|&e| {
-            let joint = if e == End::Base { 0 } else { LINKS - 2 };
-            robot.joint_axes[joint] == JointAxis::Twist
+            crate::model::joint_is_twist(robot, e.inner_frame())
                 && (before
                     .wall
                     .iter()

@@ -128,6 +128,12 @@ pub fn joint_is_twist(robot: &Robot, joint: usize) -> bool {
     robot.joint_axes[joint - 1] == JointAxis::Twist
 }
 
+/// Whether the middle joints (2–5) all bend: their axes are one, so the
+/// links between frames 1 and 6 move in one plane.
+pub fn middle_joints_bend(robot: &Robot) -> bool {
+    (2..=FRAMES - 3).all(|j| !joint_is_twist(robot, j))
+}
+
 /// The geometry derived once from a scenario and shared by every formulation.
 #[derive(Debug, Clone)]
 pub struct World {
