@@ -4,7 +4,7 @@
 use crate::error::{Error, Infeasibility};
 use crate::formulation::BoxMode;
 use crate::model::{chain_length, dot, sub, World, BOX_FACES};
-use crate::scenario::{GoalMode, RegionKind, RuleTarget, Scenario};
+use crate::scenario::{GoalMode, RegionKind, Scenario};
 use crate::Result;
 
 /// Fails with an [`Error::Infeasible`] when a scenario is certainly infeasible.
@@ -64,10 +64,10 @@ pub fn lifting_team(s: &Scenario, world: &World) -> usize {
             continue;
         }
         let mut options = Vec::new();
-        if forbidden_throughout(s, i, BoxMode::QuadrupedBody).is_none() {
+        if s.forbidding_throughout(i, BoxMode::QuadrupedBody).is_none() {
             options.push(BOX_FACES);
         }
-        if forbidden_throughout(s, i, BoxMode::Manipulated).is_none() && !s.anchors.is_empty() {
+        if s.forbidding_throughout(i, BoxMode::Manipulated).is_none() && !s.anchors.is_empty() {
             let mut nearest = f64::INFINITY;
             let mut lever = f64::INFINITY;
             for face in 0..BOX_FACES {
@@ -342,15 +342,6 @@ fn box_travel(s: &Scenario, world: &World) -> Result<()> {
     Ok(())
 }
 
-/// The label of a user rule that excludes box mode `mode` of box `b` at every knot.
-fn forbidden_throughout(s: &Scenario, b: usize, mode: BoxMode) -> Option<String> {
-    let rules = s.mode_rules("scenario").ok()?;
-    rules
-        .iter()
-        .find(|r| r.excludes(RuleTarget::Box(b, mode)) && r.covers_all(s.horizon))
-        .map(|r| r.label())
-}
-
 /// A box whose goal lies higher than its start must accelerate upwards at
 /// some knot (it starts at rest, and only an upward velocity raises it), so
 /// the contact forces must exceed its weight then. Arms need an environment
@@ -370,8 +361,8 @@ fn rise(s: &Scenario, world: &World) -> Result<()> {
         }
         let weight = b.mass * s.limits.gravity;
         let arms = units.min(s.anchors.len()).min(BOX_FACES);
-        let arms_forbidden = forbidden_throughout(s, i, BoxMode::Manipulated);
-        let quad_forbidden = forbidden_throughout(s, i, BoxMode::QuadrupedBody);
+        let arms_forbidden = s.forbidding_throughout(i, BoxMode::Manipulated);
+        let quad_forbidden = s.forbidding_throughout(i, BoxMode::QuadrupedBody);
         let arm_force = if arms_forbidden.is_some() {
             0.0
         } else {

@@ -212,6 +212,16 @@ fn dot_var(d: [f64; 3], v: Var3) -> Expr {
     Expr::sum([(v[0], d[0]), (v[1], d[1]), (v[2], d[2])])
 }
 
+/// Slope α of the cap f_z + α·(|f_x| + |f_y|) ≤ r on the friction pyramid
+/// |f_x|, |f_y| ≤ c·f_z: the least α that keeps the pyramid's capped
+/// vertices, (c, 0, 1)·r/(1 + α·c) and (c, c, 1)·r/(1 + 2α·c), inside the
+/// ball of radius r.
+fn leg_cap_slope(c: f64) -> f64 {
+    let edge = ((1.0 + c * c).sqrt() - 1.0) / c;
+    let diagonal = ((1.0 + 2.0 * c * c).sqrt() - 1.0) / (2.0 * c);
+    edge.max(diagonal)
+}
+
 /// Big-M of point positions: the workspace's largest span plus a unit's
 /// length (an end point may lie that far outside the regions' box).
 fn big_m(world: &World, robot: &crate::scenario::Robot) -> f64 {
@@ -1304,6 +1314,11 @@ impl Builder<'_> {
         for b in 0..b_n {
             let mass = self.s.boxes[b].mass;
             let size = self.s.boxes[b].size;
+            let legs_stand = l_n >= BOX_FACES
+                && self
+                    .s
+                    .forbidding_throughout(b, BoxMode::QuadrupedBody)
+                    .is_none();
             for t in 0..t_n {
                 let mode = self.v.box_mode[b][t];
                 let mut total = [Expr::zero(), Expr::zero(), Expr::zero()];
@@ -1326,11 +1341,20 @@ impl Builder<'_> {
                         c.box_index == b && c.face == face && c.kind == ContactKind::Leg
                     });
                     // Shutdown (no loaded latch, no force) and polyhedral
-                    // inner ‖f‖ ≤ f_max.
+                    // inner ‖f‖ ≤ f_max; where legs can stand (a quadruped
+                    // has a leg on every side face, so four units, and no
+                    // rule forbids it), a loaded leg gets the outer polytope
+                    // here, as its cap below keeps it inside the ball.
+                    let bound = if legs_stand {
+                        let loaded_legs = loaded.iter().filter(|y| !arms_here.contains(y));
+                        fmax * inner * sum_vars(&arms_here) + fmax * sum_vars(loaded_legs)
+                    } else {
+                        fmax * inner * sum_vars(&loaded)
+                    };
                     for d in directions() {
                         let e = dot_var(*d, f);
-                        self.m.le(e.clone() - fmax * inner * sum_vars(&loaded));
-                        self.m.le(-e - fmax * inner * sum_vars(&loaded));
+                        self.m.le(e.clone() - bound.clone());
+                        self.m.le(-e - bound.clone());
                     }
                     // A leg pushes only while its foot stands on a floor (or on
                     // an add-leg): f_z ≤ f_max·(1 − leg[l,s] + support[l]).
@@ -1360,6 +1384,20 @@ impl Builder<'_> {
                             -Expr::from(f[k]) - c * f[2],
                             is_leg.clone(),
                             mm,
+                        );
+                    }
+                    // The pyramid's cap: f_z + α·(±f_x ± f_y) ≤ f_max, inside
+                    // the ball ‖f‖ ≤ f_max and touching it at the vertical, so
+                    // a leg pushes up with the whole f_max (the inner
+                    // polytope alone allows only inner·f_max).
+                    let alpha = leg_cap_slope(c);
+                    let signs = [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)];
+                    for (sx, sy) in signs.into_iter().filter(|_| legs_stand) {
+                        implies_le(
+                            &mut self.m,
+                            f[2] + alpha * sx * f[0] + alpha * sy * f[1] - fmax,
+                            is_leg.clone(),
+                            fmax * (1.0 + 2.0 * alpha),
                         );
                     }
                     for k in 0..3 {

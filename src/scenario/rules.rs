@@ -950,6 +950,16 @@ impl Scenario {
         .then_some(spec.name.as_str())
     }
 
+    /// The label of a user rule that excludes box mode `mode` of box `b` at
+    /// every knot (none when the rules do not resolve: validation says why).
+    pub fn forbidding_throughout(&self, b: usize, mode: BoxMode) -> Option<String> {
+        let rules = self.mode_rules("scenario").ok()?;
+        rules
+            .iter()
+            .find(|r| r.excludes(RuleTarget::Box(b, mode)) && r.covers_all(self.horizon))
+            .map(|r| r.label())
+    }
+
     /// Every `[[require]]` and `[[forbid]]` entry, validated and resolved.
     /// Also rejects a rule that contradicts the start state at knot 0, or
     /// another rule over common knots.

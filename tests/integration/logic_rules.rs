@@ -336,6 +336,45 @@ fn rule_01_quadruped_body_needs_legs_on_all_four_faces() {
     );
 }
 
+/// A standing leg pushes within its friction cone and ‖f‖ ≤ f_max, and up
+/// to the whole f_max when it pushes straight up. The box weighs 8 kg
+/// (78.5 N), so four legs hold it only near 20 N each: with the ball's inner
+/// polytope alone (0.886·20 N per leg) the box would fall through the floor.
+/// 20.1 N up, or 19.9 N up with 3 N to each side (‖f‖ = 20.35 N, inside the
+/// friction pyramid), break the limit.
+#[test]
+fn a_standing_leg_pushes_up_with_up_to_the_whole_force_max() {
+    let mut s = base(4);
+    s.boxes[B].mass = 8.0;
+    let legs_with_force = |f_px: [f64; 3]| {
+        move |v: &MipVars| {
+            let mut f = Vec::new();
+            for t in [T, T + 1] {
+                f.push(on(bm(v, t, BoxMode::QuadrupedBody)));
+                f.push(on(anchor(v, t, 0, Tip, PX, Leg)));
+                f.push(on(anchor(v, t, 1, Tip, MX, Leg)));
+                f.push(on(anchor(v, t, 2, Base, PY, Leg)));
+                f.push(on(anchor(v, t, 3, Base, MY, Leg)));
+                f.extend((0..4).map(|l| on(um(v, l, t, UnitMode::Leg))));
+            }
+            f.extend((0..3).map(|k| (v.force[B][PX][T][k], f_px[k])));
+            f
+        }
+    };
+    let too_strong = legs_with_force([0.0, 0.0, 20.1]);
+    let outside_the_ball = legs_with_force([3.0, 3.0, 19.9]);
+    let straight_up = legs_with_force([0.0, 0.0, 19.9]);
+    check_pairs(
+        "leg force cap",
+        &s,
+        &[
+            ("20.1 N up", &too_strong),
+            ("19.9 N up, 3 N to each side", &outside_the_ball),
+        ],
+        &[("19.9 N up", &straight_up)],
+    );
+}
+
 #[test]
 fn rule_02_leg_on_box_makes_it_a_quadruped_body() {
     let s = base(4);
