@@ -63,14 +63,26 @@ impl ripopt::NlpProblem for Problem<'_> {
     }
 }
 
-/// The state of a [`GiveUp`] rule during one solve.
+/// What the per-iteration callback watches during one solve: the
+/// [`GiveUp`] rule, if any, and the iterations of the solve and of its
+/// restoration phase together (ripopt runs restoration as an inner solve of
+/// up to 500 iterations per entry, not counted against `max_iter`).
 struct Watch {
-    rule: super::nlp::GiveUp,
+    rule: Option<super::nlp::GiveUp>,
     /// Smallest primal infeasibility of a regular iteration so far.
     best: f64,
     /// Iteration and best infeasibility when the rule stopped the solve.
     gave_up_at: Option<(usize, f64)>,
+    /// Iterations so far, regular and restoration alike, and the most allowed.
+    work: (usize, usize),
 }
+
+/// Restoration iterations a solve may add to its own `max_iter`, as a
+/// multiple of it. In heavy-box's ADMM knot NLPs (limit 200) every solve
+/// but one stayed within 1 026 iterations in all; that one ran 1 787
+/// restoration iterations into the 30 s wall-clock limit, so its plan
+/// depended on the machine.
+const RESTORATION_WORK: usize = 4;
 
 /// Removes this thread's ripopt callback when dropped.
 struct ClearCallback;
@@ -100,14 +112,22 @@ unsafe extern "C" fn watch_iteration(
     // SAFETY: set by `Ripopt::solve` to its live `Watch`, used by no one
     // else while the solve runs.
     let w = unsafe { &mut *(user_data as *mut Watch) };
-    // alg_mod 1 is the restoration phase, whose infeasibility is its own.
+    // alg_mod 1 would be the restoration phase, whose infeasibility is its
+    // own; ripopt's restoration is an inner solve that reports alg_mod 0,
+    // so the give-up rule is for solves without restoration (polish's).
     if alg_mod == 0 && inf_pr.is_finite() {
         w.best = w.best.min(inf_pr);
     }
-    let iteration = iteration.max(0) as usize;
-    if iteration >= w.rule.after_iterations && w.best > w.rule.above {
-        w.gave_up_at = Some((iteration, w.best));
+    w.work.0 += 1;
+    if w.work.0 > w.work.1 {
         return 0;
+    }
+    let iteration = iteration.max(0) as usize;
+    if let Some(rule) = w.rule {
+        if iteration >= rule.after_iterations && w.best > rule.above {
+            w.gave_up_at = Some((iteration, w.best));
+            return 0;
+        }
     }
     1
 }
@@ -151,21 +171,25 @@ impl NlpBackend for Ripopt {
             options.slack_bound_frac = 1e-8;
         }
 
-        let mut watch = s.give_up.map(|g| Watch {
-            rule: g,
+        // A solve ends on work, not on the clock: its iterations and its
+        // restoration's together are bounded ([`RESTORATION_WORK`]).
+        let mut watch = Watch {
+            rule: s.give_up,
             best: f64::INFINITY,
             gave_up_at: None,
-        });
+            work: (0, (1 + RESTORATION_WORK) * s.max_iterations),
+        };
         // SAFETY: the callback gets a pointer to `watch`, which outlives the
         // solve: `_clear` (declared after it, so dropped first) removes the
         // callback when this function returns or unwinds. ripopt calls it
         // only from this thread (the callback is thread-local) during
         // `ripopt::solve`.
         let _clear = ClearCallback;
-        ripopt::intermediate::set_intermediate_callback(watch.as_mut().map(|w| {
-            let data = w as *mut Watch as *mut std::os::raw::c_void;
-            (watch_iteration as ripopt::c_api::IntermediateCb, data)
-        }));
+        let data = &mut watch as *mut Watch as *mut std::os::raw::c_void;
+        ripopt::intermediate::set_intermediate_callback(Some((
+            watch_iteration as ripopt::c_api::IntermediateCb,
+            data,
+        )));
         let r = ripopt::solve(&Problem(problem), &options);
         use ripopt::SolveStatus as S;
         let status = match r.status {
@@ -174,10 +198,11 @@ impl NlpBackend for Ripopt {
             S::Infeasible | S::LocalInfeasibility => NlpStatus::Infeasible,
             S::MaxIterations => NlpStatus::IterationLimit,
             S::MaxTimeExceeded => NlpStatus::TimeLimit,
-            S::UserRequestedStop => match watch.as_ref().and_then(|w| w.gave_up_at) {
+            S::UserRequestedStop => match watch.gave_up_at {
                 Some((iteration, best)) => NlpStatus::Failed(format!(
                     "gave up at iteration {iteration}: primal infeasibility never below {best:.2e}"
                 )),
+                None if watch.work.0 > watch.work.1 => NlpStatus::IterationLimit,
                 None => NlpStatus::Failed("UserRequestedStop".into()),
             },
             other => NlpStatus::Failed(format!("{other:?}")),
