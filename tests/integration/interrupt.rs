@@ -8,18 +8,21 @@ use std::time::{Duration, Instant};
 
 use crate::common::{assert_no_temp_files, temp_dir};
 
-/// tests/fixtures/scenario-logic.toml with its goal required and raised
-/// (box centre z in [0.75, 1.05]: the box must be lifted) and one knot more
-/// (T = 4: a plan ends at rest, so a box still at rest at knot 1 cannot
-/// rise in a last step that ends with v = 0), written to `dir`: its first
-/// ADMM iterate does not pass the checker (polish leaves knot 1 infeasible
-/// and its coupled tail gives up at 1.6e-2; the third iterate plans), and
-/// an iteration takes a few seconds.
-fn lift_variant(dir: &std::path::Path) -> std::path::PathBuf {
-    lift_variant_with(dir, 2)
-}
+/// The built-in scenario these tests stop: throwing, whose first ADMM
+/// iterate does not pass the checker (at 510380c it plans at iteration 1;
+/// iteration 0 takes under a minute on 2 cores), so a stop during or after
+/// iteration 0 finds no complete plan yet. The logic-seed lift variant
+/// below plans at iteration 0 since the knot NLPs' restoration is bounded.
+const UNFINISHED_AFTER_ITERATION_0: &str = "throwing";
 
-/// [`lift_variant`] with connections kept for `continuity` knots.
+/// Knots of [`UNFINISHED_AFTER_ITERATION_0`].
+const ITS_KNOTS: usize = 14;
+
+/// tests/fixtures/scenario-logic.toml with its goal required and raised
+/// (box centre z in [0.75, 1.05]: the box must be lifted), one knot more
+/// (T = 4: a plan ends at rest, so a box still at rest at knot 1 cannot
+/// rise in a last step that ends with v = 0) and connections kept for
+/// `continuity` knots, written to `dir`.
 fn lift_variant_with(dir: &std::path::Path, continuity: usize) -> std::path::PathBuf {
     let text = include_str!("../fixtures/scenario-logic.toml")
         .replace("horizon = 3", "horizon = 4")
@@ -36,9 +39,8 @@ fn lift_variant_with(dir: &std::path::Path, continuity: usize) -> std::path::Pat
 #[test]
 fn sigint_writes_the_best_plan_so_far_and_exits_5() {
     let dir = temp_dir("sigint");
-    let scenario = lift_variant(&dir.join("input"));
     let mut child = Command::new(env!("CARGO_BIN_EXE_limms"))
-        .args(["plan", scenario.to_str().unwrap(), "--json-log", "--out"])
+        .args(["plan", UNFINISHED_AFTER_ITERATION_0, "--json-log", "--out"])
         .arg(&dir)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -82,7 +84,9 @@ fn sigint_writes_the_best_plan_so_far_and_exits_5() {
     let text = std::fs::read_to_string(dir.join("plan.json")).expect("plan.json written");
     let plan: serde_json::Value = serde_json::from_str(&text).expect("plan.json is whole");
     assert_eq!(plan["complete"], serde_json::Value::Bool(false));
-    assert!(plan["steps"].as_array().is_some_and(|s| s.len() == 4));
+    assert!(plan["steps"]
+        .as_array()
+        .is_some_and(|s| s.len() == ITS_KNOTS));
     // No temporary file is left behind.
     assert_no_temp_files(&dir);
     eprintln!("stopped {waited:?} after SIGINT");
@@ -92,16 +96,15 @@ fn sigint_writes_the_best_plan_so_far_and_exits_5() {
 /// `--max-time`: once the budget is spent the run ends after its ADMM
 /// iteration in progress, like Ctrl-C — the best plan so far, whole, marked
 /// `"complete": false` with `"stopped_early": "time_budget"`, exit 5. With
-/// 0.1 s, the budget is gone before iteration 0 ends (the lift variant's
-/// first iterate does not plan), so exactly one iteration runs.
+/// 0.1 s, the budget is gone before iteration 0 ends (whose iterate does
+/// not plan), so exactly one iteration runs.
 #[test]
 fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
     let dir = temp_dir("max-time");
-    let scenario = lift_variant(&dir.join("input"));
     let out = dir.join("out");
     let (code, stdout, stderr) = crate::common::limms(&[
         "plan",
-        scenario.to_str().unwrap(),
+        UNFINISHED_AFTER_ITERATION_0,
         "--max-time",
         "0.1",
         "--out",
@@ -118,7 +121,9 @@ fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
     assert_eq!(plan["complete"], serde_json::Value::Bool(false));
     assert_eq!(plan["stopped_early"], "time_budget");
     assert_eq!(plan["admm"]["iterations"].as_array().map(Vec::len), Some(1));
-    assert!(plan["steps"].as_array().is_some_and(|s| s.len() == 4));
+    assert!(plan["steps"]
+        .as_array()
+        .is_some_and(|s| s.len() == ITS_KNOTS));
     assert_no_temp_files(&out);
     let _ = std::fs::remove_dir_all(&dir);
 
@@ -135,10 +140,9 @@ fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
 
 /// `bench --compare paper --max-time`: runs cut by the budget are labelled
 /// `time budget` in the table and the JSON, and a ratio of runs that made no
-/// plan says so. (The lift variant of the tiny logic-seed scenario, its
-/// connections kept for one knot, needs more than its first iteration to
-/// plan in both configurations, so 0.1 s cuts both runs: after their first
-/// iteration, or before their first MIP solution.)
+/// plan says so. (0.1 s cuts both runs of the lift variant of the tiny
+/// logic-seed scenario, its connections kept for one knot: after their
+/// first iteration, or before their first MIP solution.)
 #[test]
 fn bench_reports_runs_cut_by_their_time_budget() {
     let dir = temp_dir("bench-max-time");
