@@ -1308,6 +1308,9 @@ impl Builder<'_> {
         let fmax = self.s.limits.force_max;
         let tmax = self.s.limits.latch_moment_max;
         let mu = self.s.limits.friction;
+        // A leg's inner friction pyramid |f_x|, |f_y| ≤ c·f_z and its cap's slope.
+        let c = mu / 2f64.sqrt();
+        let alpha = leg_cap_slope(c);
         let g = self.s.limits.gravity;
         let inner = inner_scale();
         let vmax = self.speed_bound();
@@ -1374,7 +1377,6 @@ impl Builder<'_> {
                     }
                     // Friction pyramid of a leg (4 facets, inner: |f_x|,|f_y| ≤ μ/√2·f_z).
                     let is_leg = sum_vars(&legs);
-                    let c = mu / 2f64.sqrt();
                     let mm = fmax * (1.0 + c);
                     implies_le(&mut self.m, -Expr::from(f[2]), is_leg.clone(), mm);
                     for k in 0..2 {
@@ -1390,15 +1392,15 @@ impl Builder<'_> {
                     // the ball ‖f‖ ≤ f_max and touching it at the vertical, so
                     // a leg pushes up with the whole f_max (the inner
                     // polytope alone allows only inner·f_max).
-                    let alpha = leg_cap_slope(c);
-                    let signs = [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)];
-                    for (sx, sy) in signs.into_iter().filter(|_| legs_stand) {
-                        implies_le(
-                            &mut self.m,
-                            f[2] + alpha * sx * f[0] + alpha * sy * f[1] - fmax,
-                            is_leg.clone(),
-                            fmax * (1.0 + 2.0 * alpha),
-                        );
+                    if legs_stand {
+                        for (sx, sy) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
+                            implies_le(
+                                &mut self.m,
+                                f[2] + alpha * sx * f[0] + alpha * sy * f[1] - fmax,
+                                is_leg.clone(),
+                                fmax * (1.0 + 2.0 * alpha),
+                            );
+                        }
                     }
                     for k in 0..3 {
                         total[k] += Expr::from(f[k]);

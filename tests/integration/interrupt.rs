@@ -21,12 +21,12 @@ const ITS_KNOTS: usize = 14;
 /// tests/fixtures/scenario-logic.toml with its goal required and raised
 /// (box centre z in [0.75, 1.05]: the box must be lifted), one knot more
 /// (T = 4: a plan ends at rest, so a box still at rest at knot 1 cannot
-/// rise in a last step that ends with v = 0) and connections kept for
-/// `continuity` knots, written to `dir`.
-fn lift_variant_with(dir: &std::path::Path, continuity: usize) -> std::path::PathBuf {
+/// rise in a last step that ends with v = 0) and connections kept for one
+/// knot, written to `dir`.
+fn lift_variant(dir: &std::path::Path) -> std::path::PathBuf {
     let text = include_str!("../fixtures/scenario-logic.toml")
         .replace("horizon = 3", "horizon = 4")
-        .replace("continuity = 2", &format!("continuity = {continuity}"))
+        .replace("continuity = 2", "continuity = 1")
         .replace("required = false", "required = true")
         .replace("min = [0.4, -0.3, 0.0]", "min = [0.4, -0.3, 0.6]")
         .replace("max = [1.0, 0.3, 0.6]", "max = [1.0, 0.3, 1.2]");
@@ -147,7 +147,7 @@ fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
 fn bench_reports_runs_cut_by_their_time_budget() {
     let dir = temp_dir("bench-max-time");
     let json = dir.join("bench.json");
-    let scenario = lift_variant_with(&dir, 1);
+    let scenario = lift_variant(&dir);
     let (code, stdout, stderr) = crate::common::limms(&[
         "bench",
         scenario.to_str().unwrap(),
