@@ -274,6 +274,21 @@ mod tests {
         CompiledNlp::new(&m)
     }
 
+    /// The infeasible problem sends ripopt into restoration again and again:
+    /// counted with its restoration iterations the solve reaches its work
+    /// limit, 5 × 500, after 291 of its own iterations (without the bound it
+    /// runs all 499 it may, plus every restoration).
+    #[test]
+    fn restoration_iterations_count_toward_the_solve_s_work_limit() {
+        let settings = NlpSettings {
+            max_iterations: 500,
+            ..NlpSettings::default()
+        };
+        let sol = Ripopt.solve(&infeasible(), &settings);
+        assert_eq!(sol.status, NlpStatus::IterationLimit);
+        assert!(sol.iterations < 400, "{} iterations", sol.iterations);
+    }
+
     #[test]
     fn give_up_stops_a_solve_that_stays_infeasible_and_spares_one_that_converges() {
         let rule = NlpSettings {
