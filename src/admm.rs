@@ -306,6 +306,11 @@ enum Quantity {
     LatchMoment(usize, usize),
 }
 
+/// Cost of one N·m of a linearised leg moment imbalance in the MIP
+/// objective, per unit of the consensus weight (which costs one metre of
+/// position residual): a body's balance outweighs the consensus.
+const LEG_MOMENT_COST: f64 = 10.0;
+
 fn layout(mip: &MipFormulation, s: &Scenario) -> Vec<Entry> {
     let v = &mip.vars;
     let mut out = Vec::new();
@@ -566,8 +571,9 @@ fn finish(
 ) -> AdmmOutcome {
     let mut last_x = x.to_vec();
     let mut lp = fixed_modes(&mip.model, &last_x);
-    for (j, c) in lp.columns.iter_mut().enumerate() {
-        c.objective = base_objective[j];
+    // Columns added since (the leg moments' slacks) keep their cost.
+    for (c, &base) in lp.columns.iter_mut().zip(base_objective) {
+        c.objective = base;
     }
     for (i, e) in entries.iter().enumerate() {
         if let Quantity::BoxPosition(_) = e.what {
@@ -1106,6 +1112,19 @@ pub fn run(
         } else {
             weight *= settings.rho;
             dual.iter_mut().for_each(|w| *w /= settings.rho);
+        }
+        // The knot NLPs' moment balance of bodies on legs, linearised about
+        // their solution, for the next MIP step (and this iterate's finish).
+        let mut x = x;
+        for t in 0..mip.horizon {
+            mip.linearise_leg_moments(
+                s,
+                t,
+                &modes[t],
+                &states[t],
+                LEG_MOMENT_COST * weight,
+                &mut x,
+            );
         }
         let last_x = x.clone();
         start = Some(x);

@@ -25,6 +25,7 @@ use crate::model::{
 use crate::scenario::{Counted, GoalMode, LatchTo, RuleSubject, RuleTarget, Scenario};
 use crate::solve::{Expr, MipModel, Var};
 
+mod leg_moments;
 mod user_rules;
 
 /// Three variables of a 3-vector.
@@ -107,6 +108,9 @@ pub struct MipFormulation {
     /// The (wall anchor, box, face) pairs whose planar-arm rows the model
     /// carries ([`MipFormulation::add_broken_planar_rows`]).
     planar_pairs: std::collections::BTreeSet<(usize, usize, usize)>,
+    /// The rows of the linearised leg moment balance per (box, knot)
+    /// ([`MipFormulation::reserve_leg_moment_rows`]).
+    leg_moments: std::collections::BTreeMap<(usize, usize), leg_moments::LegMomentSlot>,
 }
 
 impl MipVars {
@@ -257,6 +261,7 @@ impl MipFormulation {
             horizon: s.horizon,
             mounting: b.mounting,
             planar_pairs: Default::default(),
+            leg_moments: Default::default(),
         }
     }
 

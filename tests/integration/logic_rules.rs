@@ -375,6 +375,145 @@ fn a_standing_leg_pushes_up_with_up_to_the_whole_force_max() {
     );
 }
 
+/// The quadruped moment balance that ADMM gives the MIP, linearised about
+/// the knot NLP's point (r̄, f̄) (`formulation/mip/leg_moments.rs`): at a MIP
+/// point (r̄ + Δr, f̄ + Δf) each component reads Σ (p_foot − p_B) × f − Σ
+/// Δr × Δf, the true balance but for the product of the deviations; the
+/// point's slack is set to |M_lin| so it stays feasible; the rows void
+/// themselves when the MIP's point drops one of the NLP's legs, and when
+/// the knot's box is no longer on legs.
+#[test]
+fn the_linearised_leg_moment_is_exact_but_for_the_product_of_deviations() {
+    use limms::formulation::nlp::KnotState;
+    use limms::formulation::StepModes;
+    use limms::model::FRAMES;
+    let s = base(4);
+    let world = World::new(&s);
+    let mut mip = MipFormulation::new(&s, &world);
+    let faces = [PX, MX, PY, MY];
+    let mut modes = StepModes {
+        box_modes: vec![BoxMode::QuadrupedBody],
+        box_regions: vec![0],
+        box_path_regions: vec![None],
+        box_pair_sides: Vec::new(),
+        unit_modes: vec![UnitMode::Leg; 4],
+        point_regions: vec![[0; FRAMES]; 4],
+        ground_contact: vec![[true, false]; 4],
+        wall: Vec::new(),
+        box_anchor: (0..4).map(|l| (l, Tip, B, faces[l], Leg)).collect(),
+        opening: Vec::new(),
+        chains: Vec::new(),
+    };
+    let pb_bar = [0.7, 0.05, 0.5];
+    let feet_bar = [
+        [1.3, 0.1, 0.0],
+        [0.2, -0.1, 0.0],
+        [0.6, 0.7, 0.0],
+        [0.8, -0.6, 0.0],
+    ];
+    let f_bar = [
+        [-1.0, 0.2, 2.0],
+        [1.1, 0.0, 1.5],
+        [0.1, -0.9, 1.2],
+        [0.0, 1.0, 1.3],
+    ];
+    let mut state = KnotState {
+        box_position: vec![pb_bar],
+        points: vec![[[0.0; 3]; FRAMES]; 4],
+        ..KnotState::default()
+    };
+    for l in 0..4 {
+        state.points[l][0] = feet_bar[l];
+        state.forces.insert((B, faces[l], l), f_bar[l]);
+    }
+    // The MIP's point: deviations from the NLP's, gates on.
+    let (dpb, dfoot, df) = ([0.03, -0.02, 0.05], [-0.04, 0.06, 0.01], [0.3, -0.2, 0.4]);
+    let v = mip.vars.clone();
+    let mut x = vec![0.0; mip.model.columns.len()];
+    x[bm(&v, T, BoxMode::QuadrupedBody).index()] = 1.0;
+    for k in 0..3 {
+        x[v.box_position[B][T][k].index()] = pb_bar[k] + dpb[k];
+    }
+    for l in 0..4 {
+        x[anchor(&v, T, l, Tip, faces[l], Leg).index()] = 1.0;
+        x[v.ground_contact[l][T][0].index()] = 1.0;
+        for k in 0..3 {
+            x[v.point[l][T][0][k].index()] = feet_bar[l][k] + dfoot[k];
+            x[v.force[B][faces[l]][T][k].index()] = f_bar[l][k] + df[k];
+        }
+    }
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let mut expected = [0.0; 3];
+    let dr: [f64; 3] = std::array::from_fn(|k| dfoot[k] - dpb[k]);
+    for l in 0..4 {
+        let r: [f64; 3] = std::array::from_fn(|k| feet_bar[l][k] + dfoot[k] - pb_bar[k] - dpb[k]);
+        let f: [f64; 3] = std::array::from_fn(|k| f_bar[l][k] + df[k]);
+        let (m, second) = (cross(r, f), cross(dr, df));
+        for k in 0..3 {
+            expected[k] += m[k] - second[k];
+        }
+    }
+    let (rows, columns) = (mip.model.rows.len(), mip.model.columns.len());
+    mip.linearise_leg_moments(&s, T, &modes, &state, 7.0, &mut x);
+    assert_eq!(
+        mip.model.rows.len(),
+        rows + 6,
+        "rows ±M_k − σ_k ≤ big-M·(1 − active)"
+    );
+    assert_eq!(mip.model.columns.len(), columns + 3, "slacks σ_k");
+    assert_eq!(
+        x.len(),
+        mip.model.columns.len(),
+        "the point grows with the model"
+    );
+    // Row 2k + side at σ = 0 with every gate on: ±M_lin,k ≤ 0 moved to bounds.
+    let value = |mip: &MipFormulation, row: usize, x: &[f64]| {
+        let r = &mip.model.rows[row];
+        r.terms.iter().map(|&(v, a)| a * x[v.index()]).sum::<f64>() - r.upper
+    };
+    for k in 0..3 {
+        let sigma = columns + k;
+        let mut y = x.clone();
+        y[sigma] = 0.0;
+        let m = value(&mip, rows + 2 * k, &y);
+        assert!(
+            (m - expected[k]).abs() < 1e-9,
+            "M_lin[{k}] = {m}, expected {}",
+            expected[k]
+        );
+        assert!(
+            (value(&mip, rows + 2 * k + 1, &y) + m).abs() < 1e-9,
+            "its other side"
+        );
+        assert!((x[sigma] - m.abs()).abs() < 1e-9, "σ_{k} = |M_lin,k|");
+        assert_eq!(mip.model.columns[sigma].objective, 7.0);
+    }
+    // A leg the MIP's point drops: the rows hold whatever M_lin, σ = 0.
+    x[anchor(&v, T, 2, Tip, PY, Leg).index()] = 0.0;
+    mip.linearise_leg_moments(&s, T, &modes, &state, 7.0, &mut x);
+    for k in 0..3 {
+        assert_eq!(x[columns + k], 0.0);
+        assert!(value(&mip, rows + 2 * k, &x) <= 1e-9);
+        assert!(value(&mip, rows + 2 * k + 1, &x) <= 1e-9);
+    }
+    // The box no longer on legs: the rows are void (σ ≥ 0) and cost nothing.
+    modes.box_modes = vec![BoxMode::Stable];
+    mip.linearise_leg_moments(&s, T, &modes, &state, 7.0, &mut x);
+    assert_eq!(mip.model.rows.len(), rows + 6, "the same rows, rewritten");
+    for k in 0..3 {
+        let row = &mip.model.rows[rows + 2 * k];
+        let terms: Vec<(usize, f64)> = row.terms.iter().map(|&(v, a)| (v.index(), a)).collect();
+        assert_eq!(terms, [(columns + k, 1.0)]);
+        assert_eq!(mip.model.columns[columns + k].objective, 0.0);
+    }
+}
+
 #[test]
 fn rule_02_leg_on_box_makes_it_a_quadruped_body() {
     let s = base(4);

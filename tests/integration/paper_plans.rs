@@ -7,7 +7,7 @@
 //! the fixture is regenerated), passes a fresh run of the independent
 //! checker at 1e-6, and shows the behaviour the paper reports.
 //! tests/integration/simulate.rs replays the fixtures in MuJoCo.
-//! quadruped-walk is also planned from scratch here.
+//! quadruped-walk and truck-jump are also planned from scratch here.
 
 use limms::check::check_plan;
 use limms::formulation::{BoxMode, ContactKind, Target, UnitMode};
@@ -141,19 +141,16 @@ fn quadruped_walk_plan_walks_the_box_on_four_legs_into_the_goal() {
     assert_put_down_in_the_goal(name, &s, &p);
 }
 
-/// quadruped-walk planned from scratch with the defaults, as `limms plan
-/// quadruped-walk` does (100 s on 2 cores, 2026-12-22; the MIP's wall-clock
-/// safety limits widened), the one 4-unit
-/// paper scenario the suite re-plans. Checked by the checker and by
-/// physics, and for the behaviour: four legs carry the box into its goal.
-#[test]
-fn quadruped_walk_plans_fresh_on_four_legs_and_physics_agrees() {
-    let name = "quadruped-walk";
+/// Built-in scenario `name` planned from scratch with the defaults, as
+/// `limms plan NAME` does, after asserting that the plan is complete,
+/// passes the checker and that physics agrees with it (MuJoCo replay).
+/// The defaults but for the MIP's wall-clock limits: the work limits (100
+/// nodes) end its solves, and on a loaded 2-core machine the first solve of
+/// quadruped-walk hit its 120 s safety limit before any solution (beside
+/// the rest of the suite, 2026-12-22), so here the limits are a wider
+/// safety net.
+fn plan_fresh(name: &str) -> (Scenario, Plan) {
     let s = Scenario::load(name).unwrap();
-    // The defaults, but for the MIP's wall-clock limits: the work limits
-    // (100 nodes) end its solves, and on a loaded 2-core machine the first
-    // solve hit its 120 s safety limit before any solution (beside the rest
-    // of the suite, 2026-12-22), so here the limits are a wider safety net.
     let mut settings = limms::planner::PlanSettings::default();
     settings.admm.first_mip.time_limit = 900.0;
     settings.admm.mip.time_limit = 900.0;
@@ -168,6 +165,16 @@ fn quadruped_walk_plans_fresh_on_four_legs_and_physics_agrees() {
     let report = check_plan(&p, 1e-6);
     assert!(report.passed, "{name}: {:#?}", report.families);
     crate::simulate::assert_physics_agrees(name, &p);
+    (s, p)
+}
+
+/// quadruped-walk planned from scratch ([`plan_fresh`]; 100 s on 2 cores,
+/// 2026-12-22), and for the behaviour: four legs carry the box into its
+/// goal.
+#[test]
+fn quadruped_walk_plans_fresh_on_four_legs_and_physics_agrees() {
+    let name = "quadruped-walk";
+    let (s, p) = plan_fresh(name);
     let legs = four_legged_knots(name, &p);
     assert!(legs.len() >= 3, "{name}: quadruped knots {legs:?}");
     assert_put_down_in_the_goal(name, &s, &p);
@@ -203,14 +210,11 @@ fn heavy_box_plan_climbs_the_step_on_four_legs() {
 /// Exp. 2: a wall-anchored arm holds the box first (it stands against the
 /// front wall, where no quadruped can form); later four legs carry it out
 /// of the truck and down to the goal on the ground.
-#[test]
-fn truck_jump_plan_lifts_with_an_arm_then_climbs_down_on_four_legs() {
-    let name = "truck-jump";
-    let (s, p) = checked_plan(name);
+fn assert_lifted_by_an_arm_then_carried_down_on_four_legs(name: &str, s: &Scenario, p: &Plan) {
     let arm = (0..p.steps.len())
-        .find(|&t| p.steps[t].boxes[0].mode == BoxMode::Manipulated && arms_on_the_box(&p, t) > 0)
+        .find(|&t| p.steps[t].boxes[0].mode == BoxMode::Manipulated && arms_on_the_box(p, t) > 0)
         .unwrap_or_else(|| panic!("{name}: no arm ever holds the box"));
-    let legs = four_legged_knots(name, &p);
+    let legs = four_legged_knots(name, p);
     assert!(
         legs.iter().any(|&t| t > arm),
         "{name}: no quadruped knot after the arm at knot {arm}: {legs:?}"
@@ -218,7 +222,25 @@ fn truck_jump_plan_lifts_with_an_arm_then_climbs_down_on_four_legs() {
     // Down from the bed (box centre 0.55 m) to the ground (0.15 m).
     let z = |t: usize| p.steps[t].boxes[0].position[2];
     assert!(z(0) > 0.5 && z(p.steps.len() - 1) < 0.2, "{name}: heights");
-    assert_put_down_in_the_goal(name, &s, &p);
+    assert_put_down_in_the_goal(name, s, p);
+}
+
+#[test]
+fn truck_jump_plan_lifts_with_an_arm_then_climbs_down_on_four_legs() {
+    let name = "truck-jump";
+    let (s, p) = checked_plan(name);
+    assert_lifted_by_an_arm_then_carried_down_on_four_legs(name, &s, &p);
+}
+
+/// truck-jump planned from scratch ([`plan_fresh`]; 92 s alone on 2 cores,
+/// 2026-12-25): the quadruped body it hands the box to must balance on its
+/// feet, which the MIP sees only through the knot NLPs' linearised moment
+/// balance.
+#[test]
+fn truck_jump_plans_fresh_with_an_arm_then_four_legs_and_physics_agrees() {
+    let name = "truck-jump";
+    let (s, p) = plan_fresh(name);
+    assert_lifted_by_an_arm_then_carried_down_on_four_legs(name, &s, &p);
 }
 
 /// The wall anchor that unit `u`'s chain hangs from at knot t: followed
