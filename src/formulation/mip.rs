@@ -20,7 +20,7 @@ use super::directions::{directions, inner_scale};
 use super::{BoxMode, Chain, ContactKind, StepModes, UnitMode};
 use crate::model::{
     box_gap, chain_length, face_offset, End, World, BOX_FACES, FACE_NORMALS, FRAMES,
-    LANDING_MARGIN, LINKS,
+    LANDING_MARGIN, LINKS, PATH_CLEARANCE,
 };
 use crate::scenario::{Counted, GoalMode, LatchTo, RuleSubject, RuleTarget, Scenario};
 use crate::solve::{Expr, MipModel, Var};
@@ -198,6 +198,11 @@ pub fn offers_mounting(s: &Scenario, world: &World) -> bool {
 }
 
 /// Adds |e| ≤ m·(1 − active) (two rows): e = 0 whenever `active` = 1.
+/// Objective cost per metre of a moving box's path clearance that the MIP
+/// does not keep (see the `regions` family): large against the goal
+/// distance's 1 per metre, so that the MIP keeps it wherever it can.
+const CLEARANCE_SHORTFALL_COST: f64 = 1000.0;
+
 fn implies_zero(model: &mut MipModel, e: Expr, active: Expr, m: f64) {
     model.le(e.clone() - m * (1.0 - active.clone()));
     model.le(-e - m * (1.0 - active));
@@ -1002,13 +1007,35 @@ impl Builder<'_> {
                     .map(|_| self.m.binary())
                     .collect();
                 self.m.eq(sum_vars(&regs) - 1.0);
+                // A box not stable at knots t−1, t and t+1 keeps
+                // PATH_CLEARANCE from the region's faces: each facet moves in
+                // by ‖n‖₁·c for a clearance c ∈ [0, PATH_CLEARANCE] with
+                // c + short ≥ PATH_CLEARANCE·(1 − Σ z_stable over those
+                // knots), the shortfall `short` costed in the objective
+                // (soft, so the search for a first solution is not made
+                // harder; the knot NLPs and polish hold it exactly).
+                let clear = self.m.continuous(0.0, PATH_CLEARANCE);
+                let short = self.m.continuous(0.0, PATH_CLEARANCE);
+                let stable_near = sum_vars(
+                    self.v.box_mode[b][t.saturating_sub(1)..=t + 1]
+                        .iter()
+                        .map(|m| &m[0]),
+                );
+                self.m
+                    .ge(Expr::from(clear) + short - PATH_CLEARANCE * (1.0 - stable_near));
+                self.m
+                    .minimize(CLEARANCE_SHORTFALL_COST * Expr::from(short));
+                let gap = |n: [f64; 3]| n.iter().map(|c| c.abs()).sum::<f64>() * Expr::from(clear);
                 for (r, &delta) in regs.iter().enumerate() {
                     for point in [p, q] {
-                        self.inside_region(delta, r, half, 0.0, |n| dot_var(n, point));
+                        self.inside_region(delta, r, half, PATH_CLEARANCE, |n| {
+                            dot_var(n, point) + gap(n)
+                        });
                     }
-                    self.inside_region(delta, r, half, slack, |n| {
+                    self.inside_region(delta, r, half, slack + PATH_CLEARANCE, |n| {
                         0.5 * (dot_var(n, p) + dot_var(n, q))
                             + (dt / 4.0) * (dot_var(n, v) - dot_var(n, arr))
+                            + gap(n)
                     });
                 }
                 self.v.box_path_region[b].push(regs);

@@ -8,28 +8,39 @@ use std::time::{Duration, Instant};
 
 use crate::common::{assert_no_temp_files, temp_dir};
 
-/// The built-in scenario these tests stop: throwing, whose first ADMM
-/// iterate does not pass the checker (at 510380c it plans at iteration 1;
-/// iteration 0 takes under a minute on 2 cores), so a stop during or after
-/// iteration 0 finds no complete plan yet. The logic-seed lift variant
-/// below plans at iteration 0 since the knot NLPs' restoration is bounded.
-const UNFINISHED_AFTER_ITERATION_0: &str = "throwing";
+/// The scenario these tests stop: throwing with joints that turn at most
+/// 0.01 rad/s, planned with `--joint-speed enforce`, so polish can pass no
+/// iterate (the arm must turn to reach the box) and a stop during or after
+/// iteration 0 finds no complete plan yet, whatever the iterate. Written to
+/// `dir`; returns its path and the flags to plan it with.
+fn unfinished_after_iteration_0(dir: &std::path::Path) -> (std::path::PathBuf, [&'static str; 2]) {
+    let text = include_str!("../../scenarios/throwing.toml").to_string() + SLOW_JOINTS;
+    std::fs::create_dir_all(dir).unwrap();
+    let path = dir.join("slow-throwing.toml");
+    std::fs::write(&path, text).unwrap();
+    (path, ["--joint-speed", "enforce"])
+}
 
-/// Knots of [`UNFINISHED_AFTER_ITERATION_0`].
+/// A robot whose joints turn at most 0.01 rad/s: with `--joint-speed
+/// enforce`, polish passes no iterate of a scene whose units must move.
+const SLOW_JOINTS: &str = "\n[robot]\njoint_speed = 0.01\n";
+
+/// Knots of [`unfinished_after_iteration_0`]'s scenario.
 const ITS_KNOTS: usize = 14;
 
 /// tests/fixtures/scenario-logic.toml with its goal required and raised
 /// (box centre z in [0.75, 1.05]: the box must be lifted), one knot more
 /// (T = 4: a plan ends at rest, so a box still at rest at knot 1 cannot
-/// rise in a last step that ends with v = 0) and connections kept for one
-/// knot, written to `dir`.
-fn lift_variant(dir: &std::path::Path) -> std::path::PathBuf {
+/// rise in a last step that ends with v = 0), connections kept for one
+/// knot and [`SLOW_JOINTS`], written to `dir`.
+fn slow_lift_variant(dir: &std::path::Path) -> std::path::PathBuf {
     let text = include_str!("../fixtures/scenario-logic.toml")
         .replace("horizon = 3", "horizon = 4")
         .replace("continuity = 2", "continuity = 1")
         .replace("required = false", "required = true")
         .replace("min = [0.4, -0.3, 0.0]", "min = [0.4, -0.3, 0.6]")
-        .replace("max = [1.0, 0.3, 0.6]", "max = [1.0, 0.3, 1.2]");
+        .replace("max = [1.0, 0.3, 0.6]", "max = [1.0, 0.3, 1.2]")
+        + SLOW_JOINTS;
     std::fs::create_dir_all(dir).unwrap();
     let path = dir.join("lift.toml");
     std::fs::write(&path, text).unwrap();
@@ -39,9 +50,14 @@ fn lift_variant(dir: &std::path::Path) -> std::path::PathBuf {
 #[test]
 fn sigint_writes_the_best_plan_so_far_and_exits_5() {
     let dir = temp_dir("sigint");
+    let (scenario, flags) = unfinished_after_iteration_0(&dir.join("scenario"));
+    let out = dir.join("out");
     let mut child = Command::new(env!("CARGO_BIN_EXE_limms"))
-        .args(["plan", UNFINISHED_AFTER_ITERATION_0, "--json-log", "--out"])
-        .arg(&dir)
+        .arg("plan")
+        .arg(&scenario)
+        .args(flags)
+        .args(["--json-log", "--out"])
+        .arg(&out)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -81,14 +97,14 @@ fn sigint_writes_the_best_plan_so_far_and_exits_5() {
         waited < Duration::from_secs(120),
         "stopped after {waited:?}"
     );
-    let text = std::fs::read_to_string(dir.join("plan.json")).expect("plan.json written");
+    let text = std::fs::read_to_string(out.join("plan.json")).expect("plan.json written");
     let plan: serde_json::Value = serde_json::from_str(&text).expect("plan.json is whole");
     assert_eq!(plan["complete"], serde_json::Value::Bool(false));
     assert!(plan["steps"]
         .as_array()
         .is_some_and(|s| s.len() == ITS_KNOTS));
     // No temporary file is left behind.
-    assert_no_temp_files(&dir);
+    assert_no_temp_files(&out);
     eprintln!("stopped {waited:?} after SIGINT");
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -102,9 +118,12 @@ fn sigint_writes_the_best_plan_so_far_and_exits_5() {
 fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
     let dir = temp_dir("max-time");
     let out = dir.join("out");
+    let (scenario, [flag, value]) = unfinished_after_iteration_0(&dir.join("scenario"));
     let (code, stdout, stderr) = crate::common::limms(&[
         "plan",
-        UNFINISHED_AFTER_ITERATION_0,
+        scenario.to_str().unwrap(),
+        flag,
+        value,
         "--max-time",
         "0.1",
         "--out",
@@ -140,17 +159,20 @@ fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
 
 /// `bench --compare paper --max-time`: runs cut by the budget are labelled
 /// `time budget` in the table and the JSON, and a ratio of runs that made no
-/// plan says so. (0.1 s cuts both runs of the lift variant of the tiny
-/// logic-seed scenario, its connections kept for one knot: after their
-/// first iteration, or before their first MIP solution.)
+/// plan says so. (0.1 s cuts both runs of the slow lift variant of the
+/// tiny logic-seed scenario, planned with `--joint-speed enforce` so that
+/// no iterate polishes: after their first iteration, or before their first
+/// MIP solution.)
 #[test]
 fn bench_reports_runs_cut_by_their_time_budget() {
     let dir = temp_dir("bench-max-time");
     let json = dir.join("bench.json");
-    let scenario = lift_variant(&dir);
+    let scenario = slow_lift_variant(&dir);
     let (code, stdout, stderr) = crate::common::limms(&[
         "bench",
         scenario.to_str().unwrap(),
+        "--joint-speed",
+        "enforce",
         "--compare",
         "paper",
         "--max-time",
