@@ -92,6 +92,10 @@ pub struct MipVars {
     pub force: Vec<Vec<Vec<Var3>>>,
     /// τ: latch moment on box b at face s `[b][s][t]`.
     pub latch_moment: Vec<Vec<Vec<Var3>>>,
+    /// Per box and step t → t+1, the path's clearance c from its region's
+    /// faces and its shortfall from [`PATH_CLEARANCE`] where the box moves
+    /// `[b][t]` ([`MipFormulation::enable_path_clearance`]).
+    pub path_clearance: Vec<Vec<(Var, Var)>>,
 }
 
 /// The MIP of a scenario.
@@ -458,6 +462,22 @@ impl MipFormulation {
                 out
             })
             .collect()
+    }
+
+    /// Frees every moving box's path clearance (see the `regions` rows) up
+    /// to [`PATH_CLEARANCE`] and costs its shortfall in the objective,
+    /// [`CLEARANCE_SHORTFALL_COST`] per metre; returns the costed columns.
+    /// Until then the clearance is held at 0, so the search for a first
+    /// solution meets the model without it, and that solution stays
+    /// feasible.
+    pub fn enable_path_clearance(&mut self) -> Vec<Var> {
+        let mut costed = Vec::new();
+        for &(clear, short) in self.vars.path_clearance.iter().flatten() {
+            self.model.columns[clear.index()].upper = PATH_CLEARANCE;
+            self.model.columns[short.index()].objective = CLEARANCE_SHORTFALL_COST;
+            costed.push(short);
+        }
+        costed
     }
 
     /// Keeps units `first..` out of the plan: free at every knot and standing
@@ -992,6 +1012,7 @@ impl Builder<'_> {
                 self.s.boxes[b].size[1] / 2.0,
                 self.s.boxes[b].size[2] / 2.0,
             ];
+            self.v.path_clearance.push(Vec::new());
             for t in 0..t_n.saturating_sub(1) {
                 let dt = self.dt[t];
                 let (p, q, v, arr) = (
@@ -1009,13 +1030,13 @@ impl Builder<'_> {
                 self.m.eq(sum_vars(&regs) - 1.0);
                 // A box not stable at knots t−1, t and t+1 keeps
                 // PATH_CLEARANCE from the region's faces: each facet moves in
-                // by ‖n‖₁·c for a clearance c ∈ [0, PATH_CLEARANCE] with
-                // c + short ≥ PATH_CLEARANCE·(1 − Σ z_stable over those
-                // knots), the shortfall `short` costed in the objective
-                // (soft, so the search for a first solution is not made
-                // harder; the knot NLPs and polish hold it exactly).
-                let clear = self.m.continuous(0.0, PATH_CLEARANCE);
+                // by ‖n‖₁·c for a clearance c with c + short ≥
+                // PATH_CLEARANCE·(1 − Σ z_stable over those knots). c is
+                // held at 0 until `enable_path_clearance` frees it up to
+                // PATH_CLEARANCE and costs the shortfall `short`.
+                let clear = self.m.continuous(0.0, 0.0);
                 let short = self.m.continuous(0.0, PATH_CLEARANCE);
+                self.v.path_clearance[b].push((clear, short));
                 let stable_near = sum_vars(
                     self.v.box_mode[b][t.saturating_sub(1)..=t + 1]
                         .iter()
@@ -1023,8 +1044,6 @@ impl Builder<'_> {
                 );
                 self.m
                     .ge(Expr::from(clear) + short - PATH_CLEARANCE * (1.0 - stable_near));
-                self.m
-                    .minimize(CLEARANCE_SHORTFALL_COST * Expr::from(short));
                 let gap = |n: [f64; 3]| n.iter().map(|c| c.abs()).sum::<f64>() * Expr::from(clear);
                 for (r, &delta) in regs.iter().enumerate() {
                     for point in [p, q] {
