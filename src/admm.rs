@@ -828,8 +828,7 @@ pub fn run(
             .range(Expr::from(a) + e.scale * e.mip, 0.0, f64::INFINITY);
         aux.push((a, row));
     }
-    let mut base_objective: Vec<f64> = mip.model.columns.iter().map(|c| c.objective).collect();
-    let mut clearance_on = false;
+    let base_objective: Vec<f64> = mip.model.columns.iter().map(|c| c.objective).collect();
     let mut dual = vec![0.0; entries.len()];
     let mut nlp_scaled = vec![0.0; entries.len()];
     let mut weight = 0.0;
@@ -913,14 +912,6 @@ pub fn run(
                         mip_error(mip, mip_backend, &first, it, settings.first_mip.time_limit)
                     }));
                 }
-            }
-            // From the first solution on, moving boxes keep their path
-            // clearance (the search for it met the model without).
-            if !clearance_on {
-                for short in mip.enable_path_clearance() {
-                    base_objective[short.index()] = mip.model.columns[short.index()].objective;
-                }
-                clearance_on = true;
             }
             let search = rows_added
                 || settings.mode_search.solves_mip(

@@ -350,6 +350,13 @@ impl StepModes {
             .map(|&(l, e, _, _, k)| (l, e, k))
     }
 
+    /// The unit end holding box anchor (b, s) when its latch carries a
+    /// contact force at this knot ([`StepModes::is_loaded`]).
+    pub fn loaded_holder(&self, b: usize, s: usize) -> Option<(usize, End, ContactKind)> {
+        self.holder(b, s)
+            .filter(|&(l, e, kind)| self.is_loaded(l, e, b, s, kind))
+    }
+
     /// The foot of the leg chain starting at unit `l` whose box end is `box_end`:
     /// follows add-leg chains to the last unit and returns its free end.
     pub fn foot(&self, l: usize, box_end: End) -> (usize, End) {

@@ -17,7 +17,7 @@ use std::collections::BTreeMap;
 use super::{BoxMode, ContactKind, Family, StepModes, Support, SupportKind, Target, UnitMode};
 use crate::model::{
     corner_offsets, cross, dot, face_offset, sub, End, World, BOX_FACES, FACE_NORMALS, FRAMES,
-    LANDING_MARGIN, LINKS, PATH_CLEARANCE,
+    LANDING_MARGIN, LINKS,
 };
 use crate::scenario::{JointAxis, Scenario};
 use crate::solve::expr::{const3, cross3, dot3, vec3, Vec3};
@@ -881,10 +881,7 @@ impl<'a> NlpBuilder<'a> {
             let mut moment: Vec3 = [Expr::zero(), Expr::zero(), Expr::zero()];
             let mut any = false;
             for face in 0..BOX_FACES {
-                let Some((l, e, kind)) = modes
-                    .holder(b, face)
-                    .filter(|&(l, e, kind)| modes.is_loaded(l, e, b, face, kind))
-                else {
+                let Some((l, e, kind)) = modes.loaded_holder(b, face) else {
                     continue;
                 };
                 let f = kv.forces[&(b, face, l)];
@@ -1120,7 +1117,7 @@ impl<'a> NlpBuilder<'a> {
                     );
                 }
             }
-            self.box_path(t, dt[t], modes);
+            self.box_path(t, dt[t], &modes[t], &modes[t + 1]);
             self.box_pairs_apart(t, dt[t], &modes[t]);
             self.joint_speed_between(t, dt[t], &modes[t], &modes[t + 1]);
             for l in 0..s.units.count {
@@ -1183,19 +1180,14 @@ impl<'a> NlpBuilder<'a> {
     /// path). Rows that the knots' own region rows already give are left
     /// out (a repeated active row would make the gradients dependent), and
     /// so is the middle point of a box at rest at t (it is p[t]).
-    fn box_path(&mut self, t: usize, dt: f64, modes: &[StepModes]) {
+    fn box_path(&mut self, t: usize, dt: f64, modes_t: &StepModes, modes_next: &StepModes) {
         let s = self.s;
-        let (modes_t, modes_next) = (&modes[t], &modes[t + 1]);
         for (b, spec) in s.boxes.iter().enumerate() {
             let Some(r) = modes_t.box_path_regions.get(b).copied().flatten() else {
                 continue;
             };
             let half = [spec.size[0] / 2.0, spec.size[1] / 2.0, spec.size[2] / 2.0];
-            let moving = modes[t.saturating_sub(1)..=t + 1]
-                .iter()
-                .all(|m| m.box_modes[b] != BoxMode::Stable);
-            let gap = if moving { PATH_CLEARANCE } else { 0.0 };
-            let facets = self.world.regions[r].shrunk_facets(half.map(|h| h + gap));
+            let facets = self.world.regions[r].shrunk_facets(half);
             let (k0, k1) = (&self.knots[t], &self.knots[t + 1]);
             let (p0, p1) = (vec3(k0.box_position[b]), vec3(k1.box_position[b]));
             let v0 = k0.box_velocity[b].expect("set by add_couplings");

@@ -22,16 +22,6 @@ pub const BOX_FACES: usize = 4;
 /// soft-contact simulator does not slide it. The checker tests the cone of μ.
 pub const LANDING_MARGIN: f64 = 0.9;
 
-/// The gap (m) a box in motion keeps from every face of the region that
-/// holds its path: over a step t → t+1 at whose knots t−1, t and t+1 the
-/// box is not stable, the planner keeps the path's Bézier hull with the box
-/// inflated by this much per side inside one region, so that a moving box
-/// does not graze a ledge it passes (a simulator's box meets the ledge's
-/// edge, tips and falls). A box that rests at knot t−1 stands there at
-/// knot t still (a stable box takes no force), so that step is exempt. The
-/// checker tests the paths without it.
-pub const PATH_CLEARANCE: f64 = 0.005;
-
 /// One end of a unit; either may latch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum End {

@@ -8,14 +8,17 @@ use std::time::{Duration, Instant};
 
 use crate::common::{assert_no_temp_files, temp_dir};
 
-/// The scenario these tests stop, [`slow_lift_variant`], planned with
-/// `--joint-speed enforce`: polish can pass no iterate (the units must turn
-/// to reach the box), so a stop during or after iteration 0 finds no
-/// complete plan yet, whatever the iterate, and its MIP is small enough
-/// that its first solution never waits on the search. Written to `dir`;
-/// returns its path and the flags to plan it with.
+/// The scenario these tests stop: throwing with joints that turn at most
+/// 0.01 rad/s, planned with `--joint-speed enforce`, so polish can pass no
+/// iterate (the arm must turn to reach the box) and a stop during or after
+/// iteration 0 finds no complete plan yet, whatever the iterate. Written to
+/// `dir`; returns its path and the flags to plan it with.
 fn unfinished_after_iteration_0(dir: &std::path::Path) -> (std::path::PathBuf, [&'static str; 2]) {
-    (slow_lift_variant(dir), ["--joint-speed", "enforce"])
+    let text = include_str!("../../scenarios/throwing.toml").to_string() + SLOW_JOINTS;
+    std::fs::create_dir_all(dir).unwrap();
+    let path = dir.join("slow-throwing.toml");
+    std::fs::write(&path, text).unwrap();
+    (path, ["--joint-speed", "enforce"])
 }
 
 /// A robot whose joints turn at most 0.01 rad/s: with `--joint-speed
@@ -23,7 +26,7 @@ fn unfinished_after_iteration_0(dir: &std::path::Path) -> (std::path::PathBuf, [
 const SLOW_JOINTS: &str = "\n[robot]\njoint_speed = 0.01\n";
 
 /// Knots of [`unfinished_after_iteration_0`]'s scenario.
-const ITS_KNOTS: usize = 4;
+const ITS_KNOTS: usize = 14;
 
 /// tests/fixtures/scenario-logic.toml with its goal required and raised
 /// (box centre z in [0.75, 1.05]: the box must be lifted), one knot more
@@ -156,18 +159,20 @@ fn max_time_ends_the_run_with_the_best_plan_so_far_and_exits_5() {
 
 /// `bench --compare paper --max-time`: runs cut by the budget are labelled
 /// `time budget` in the table and the JSON, and a ratio of runs that made no
-/// plan says so. (0.1 s cuts both runs of [`unfinished_after_iteration_0`]:
-/// after their first iteration, or before their first MIP solution.)
+/// plan says so. (0.1 s cuts both runs of the slow lift variant of the
+/// tiny logic-seed scenario, planned with `--joint-speed enforce` so that
+/// no iterate polishes: after their first iteration, or before their first
+/// MIP solution.)
 #[test]
 fn bench_reports_runs_cut_by_their_time_budget() {
     let dir = temp_dir("bench-max-time");
     let json = dir.join("bench.json");
-    let (scenario, [flag, value]) = unfinished_after_iteration_0(&dir);
+    let scenario = slow_lift_variant(&dir);
     let (code, stdout, stderr) = crate::common::limms(&[
         "bench",
         scenario.to_str().unwrap(),
-        flag,
-        value,
+        "--joint-speed",
+        "enforce",
         "--compare",
         "paper",
         "--max-time",

@@ -232,10 +232,10 @@ fn truck_jump_plan_lifts_with_an_arm_then_climbs_down_on_four_legs() {
     assert_lifted_by_an_arm_then_carried_down_on_four_legs(name, &s, &p);
 }
 
-/// truck-jump planned from scratch ([`plan_fresh`]; 223 s alone on 2
-/// cores, 2026-12-25): the quadruped body it hands the box to must balance
-/// on its feet, which the MIP sees only through the knot NLPs' linearised
-/// moment balance.
+/// truck-jump planned from scratch ([`plan_fresh`]; 92 s alone on 2 cores,
+/// 2026-12-25): the quadruped body it hands the box to must balance on its
+/// feet, which the MIP sees only through the knot NLPs' linearised moment
+/// balance.
 #[test]
 fn truck_jump_plans_fresh_with_an_arm_then_four_legs_and_physics_agrees() {
     let name = "truck-jump";

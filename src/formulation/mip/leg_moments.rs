@@ -131,10 +131,7 @@ impl MipFormulation {
         let mut big = 0.0;
         let mut legs = 0;
         for face in 0..BOX_FACES {
-            let Some((l, e, kind)) = modes
-                .holder(b, face)
-                .filter(|&(l, e, kind)| modes.is_loaded(l, e, b, face, kind))
-            else {
+            let Some((l, e, kind)) = modes.loaded_holder(b, face) else {
                 continue;
             };
             let f = v.force[b][face][t];
