@@ -22,8 +22,10 @@
 use super::{implies_le, MipFormulation};
 use crate::formulation::nlp::KnotState;
 use crate::formulation::{BoxMode, ContactKind, StepModes};
-use crate::model::{chain_length, face_offset, BOX_FACES};
+use crate::model::{chain_length, cross, face_offset, BOX_FACES};
 use crate::scenario::Scenario;
+use crate::solve::expr::{const3, cross3, vec3, Vec3};
+use crate::solve::mip::MipRow;
 use crate::solve::{Expr, Var};
 
 /// The rows and slacks of one (box, knot) pair.
@@ -114,7 +116,7 @@ impl MipFormulation {
         t: usize,
         modes: &StepModes,
         state: &KnotState,
-    ) -> Option<([Expr; 3], Expr, f64)> {
+    ) -> Option<(Vec3, Expr, f64)> {
         if modes.box_modes.get(b) != Some(&BoxMode::QuadrupedBody) {
             return None;
         }
@@ -126,7 +128,7 @@ impl MipFormulation {
         let lever = s.units.count as f64 * chain_length(&s.robot) + size[0] + size[1] + size[2];
         let pb_bar = state.box_position[b];
         let pb = v.box_position[b][t];
-        let mut moment = [Expr::zero(), Expr::zero(), Expr::zero()];
+        let mut moment: Vec3 = [Expr::zero(), Expr::zero(), Expr::zero()];
         let mut gates: Vec<Var> = vec![v.box_mode[b][t][BoxMode::QuadrupedBody.index()]];
         let mut big = 0.0;
         let mut legs = 0;
@@ -147,7 +149,7 @@ impl MipFormulation {
                 ContactKind::Arm => {
                     let o = face_offset(s.boxes[b].size, face);
                     let tau = v.latch_moment[b][face][t];
-                    let of = cross_const(o, f);
+                    let of = cross3(&const3(o), &vec3(f));
                     for k in 0..3 {
                         moment[k] += of[k].clone() + tau[k];
                     }
@@ -164,10 +166,10 @@ impl MipFormulation {
                     let pf_bar = state.points[fu][fe.frame()];
                     let f_bar = state.forces.get(&(b, face, l)).copied().unwrap_or([0.0; 3]);
                     let r_bar: [f64; 3] = std::array::from_fn(|k| pf_bar[k] - pb_bar[k]);
-                    let r: [Expr; 3] = std::array::from_fn(|k| Expr::from(pf[k]) - pb[k]);
-                    let a = cross_const(r_bar, f);
-                    let c = cross([r[0].clone(), r[1].clone(), r[2].clone()], f_bar);
-                    let rf = cross_values(r_bar, f_bar);
+                    let r: Vec3 = std::array::from_fn(|k| Expr::from(pf[k]) - pb[k]);
+                    let a = cross3(&const3(r_bar), &vec3(f));
+                    let c = cross3(&r, &const3(f_bar));
+                    let rf = cross(r_bar, f_bar);
                     for k in 0..3 {
                         moment[k] += a[k].clone() + c[k].clone() - rf[k];
                     }
@@ -186,35 +188,10 @@ impl MipFormulation {
 }
 
 /// σ ≥ 0: a row that holds for every value of the model.
-fn void_row(sigma: Var) -> crate::solve::mip::MipRow {
-    let mut m = crate::solve::MipModel::default();
-    m.ge(Expr::from(sigma));
-    m.rows.pop().expect("one row")
-}
-
-/// a × f for a constant a and a variable f.
-fn cross_const(a: [f64; 3], f: [Var; 3]) -> [Expr; 3] {
-    [
-        a[1] * Expr::from(f[2]) - a[2] * Expr::from(f[1]),
-        a[2] * Expr::from(f[0]) - a[0] * Expr::from(f[2]),
-        a[0] * Expr::from(f[1]) - a[1] * Expr::from(f[0]),
-    ]
-}
-
-/// r × c for an expression r and a constant c.
-fn cross(r: [Expr; 3], c: [f64; 3]) -> [Expr; 3] {
-    [
-        c[2] * r[1].clone() - c[1] * r[2].clone(),
-        c[0] * r[2].clone() - c[2] * r[0].clone(),
-        c[1] * r[0].clone() - c[0] * r[1].clone(),
-    ]
-}
-
-/// a × c of two constants.
-fn cross_values(a: [f64; 3], c: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * c[2] - a[2] * c[1],
-        a[2] * c[0] - a[0] * c[2],
-        a[0] * c[1] - a[1] * c[0],
-    ]
+fn void_row(sigma: Var) -> MipRow {
+    MipRow {
+        terms: vec![(sigma, 1.0)],
+        lower: 0.0,
+        upper: f64::INFINITY,
+    }
 }
