@@ -12,7 +12,7 @@ use serde::Serialize;
 
 use crate::formulation::mip::MipFormulation;
 use crate::formulation::nlp::{KnotState, NlpBuilder};
-use crate::formulation::StepModes;
+use crate::formulation::{BoxMode, StepModes};
 use crate::model::{World, BOX_FACES, FRAMES, LINKS};
 use crate::output::plan::EarlyStop;
 use crate::progress::{Progress, Stage};
@@ -488,6 +488,14 @@ fn solve_knots(
     nb.joint_torque = joint_torque;
     for &t in knots {
         let idx = nb.add_knot(t, &modes[t], &guesses[t]);
+        let before = t.checked_sub(1).map(|u| &modes[u].box_pair_sides[..]);
+        nb.boxes_apart_at(
+            idx,
+            before
+                .unwrap_or_default()
+                .iter()
+                .chain(&modes[t].box_pair_sides),
+        );
         let kv = nb.knots[idx].clone();
         for &(q, k, target, weight) in &targets[t] {
             let var = match q {
@@ -500,8 +508,18 @@ fn solve_knots(
                     .map(|(_, v)| v[k]),
                 Quantity::LatchMoment(b, f) => kv.latch_moments.get(&(b, f)).map(|v| v[k]),
             };
-            if let Some(v) = var {
-                nb.track(v, target, weight);
+            // A box stable at t − 1 and t stands where it stood: the MIP
+            // has it so, and a knot NLP that moved it (e.g. out of a moving
+            // box's way) would ask of the MIP what no mode allows.
+            let standing = |b: usize| {
+                t > 0
+                    && modes[t].box_modes[b] == BoxMode::Stable
+                    && modes[t - 1].box_modes[b] == BoxMode::Stable
+            };
+            match (var, q) {
+                (Some(v), Quantity::BoxPosition(b)) if standing(b) => nb.model.fix(v, target),
+                (Some(v), _) => nb.track(v, target, weight),
+                (None, _) => {}
             }
         }
     }
@@ -828,7 +846,8 @@ pub fn run(
             .range(Expr::from(a) + e.scale * e.mip, 0.0, f64::INFINITY);
         aux.push((a, row));
     }
-    let base_objective: Vec<f64> = mip.model.columns.iter().map(|c| c.objective).collect();
+    let mut base_objective: Vec<f64> = mip.model.columns.iter().map(|c| c.objective).collect();
+    let mut clearance_on = false;
     let mut dual = vec![0.0; entries.len()];
     let mut nlp_scaled = vec![0.0; entries.len()];
     let mut weight = 0.0;
@@ -912,6 +931,14 @@ pub fn run(
                         mip_error(mip, mip_backend, &first, it, settings.first_mip.time_limit)
                     }));
                 }
+            }
+            // From the first solution on, moving boxes keep their path
+            // clearance (the search for it met the model without).
+            if !clearance_on {
+                for short in mip.enable_path_clearance() {
+                    base_objective[short.index()] = mip.model.columns[short.index()].objective;
+                }
+                clearance_on = true;
             }
             let search = rows_added
                 || settings.mode_search.solves_mip(

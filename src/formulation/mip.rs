@@ -20,7 +20,7 @@ use super::directions::{directions, inner_scale};
 use super::{BoxMode, Chain, ContactKind, StepModes, UnitMode};
 use crate::model::{
     box_gap, chain_length, face_offset, End, World, BOX_FACES, FACE_NORMALS, FRAMES,
-    LANDING_MARGIN, LINKS,
+    LANDING_MARGIN, LINKS, PATH_CLEARANCE,
 };
 use crate::scenario::{Counted, GoalMode, LatchTo, RuleSubject, RuleTarget, Scenario};
 use crate::solve::{Expr, MipModel, Var};
@@ -92,6 +92,10 @@ pub struct MipVars {
     pub force: Vec<Vec<Vec<Var3>>>,
     /// τ: latch moment on box b at face s `[b][s][t]`.
     pub latch_moment: Vec<Vec<Vec<Var3>>>,
+    /// Per box and step t → t+1, the path's clearance c from its region's
+    /// faces and its shortfall from [`PATH_CLEARANCE`] where the box moves
+    /// `[b][t]` ([`MipFormulation::enable_path_clearance`]).
+    pub path_clearance: Vec<Vec<(Var, Var)>>,
 }
 
 /// The MIP of a scenario.
@@ -196,6 +200,11 @@ pub fn offers_mounting(s: &Scenario, world: &World) -> bool {
         });
     high || named
 }
+
+/// Objective cost per metre of a moving box's path clearance that the MIP
+/// does not keep (see the `regions` family): large against the goal
+/// distance's 1 per metre, so that the MIP keeps it wherever it can.
+const CLEARANCE_SHORTFALL_COST: f64 = 1000.0;
 
 /// Adds |e| ≤ m·(1 − active) (two rows): e = 0 whenever `active` = 1.
 fn implies_zero(model: &mut MipModel, e: Expr, active: Expr, m: f64) {
@@ -453,6 +462,22 @@ impl MipFormulation {
                 out
             })
             .collect()
+    }
+
+    /// Frees every moving box's path clearance (see the `regions` rows) up
+    /// to [`PATH_CLEARANCE`] and costs its shortfall in the objective,
+    /// [`CLEARANCE_SHORTFALL_COST`] per metre; returns the costed columns.
+    /// Until then the clearance is held at 0, so the search for a first
+    /// solution meets the model without it, and that solution stays
+    /// feasible.
+    pub fn enable_path_clearance(&mut self) -> Vec<Var> {
+        let mut costed = Vec::new();
+        for &(clear, short) in self.vars.path_clearance.iter().flatten() {
+            self.model.columns[clear.index()].upper = PATH_CLEARANCE;
+            self.model.columns[short.index()].objective = CLEARANCE_SHORTFALL_COST;
+            costed.push(short);
+        }
+        costed
     }
 
     /// Keeps units `first..` out of the plan: free at every knot and standing
@@ -987,6 +1012,7 @@ impl Builder<'_> {
                 self.s.boxes[b].size[1] / 2.0,
                 self.s.boxes[b].size[2] / 2.0,
             ];
+            self.v.path_clearance.push(Vec::new());
             for t in 0..t_n.saturating_sub(1) {
                 let dt = self.dt[t];
                 let (p, q, v, arr) = (
@@ -1002,13 +1028,41 @@ impl Builder<'_> {
                     .map(|_| self.m.binary())
                     .collect();
                 self.m.eq(sum_vars(&regs) - 1.0);
+                // A box not stable at knots t−1, t and t+1 keeps
+                // PATH_CLEARANCE from the region's faces (but a ground
+                // floor, `World::keeps_clearance`): each facet moves in
+                // by ‖n‖₁·c for a clearance c with c + short ≥
+                // PATH_CLEARANCE·(1 − Σ z_stable over those knots). c is
+                // held at 0 until `enable_path_clearance` frees it up to
+                // PATH_CLEARANCE and costs the shortfall `short`.
+                let clear = self.m.continuous(0.0, 0.0);
+                let short = self.m.continuous(0.0, PATH_CLEARANCE);
+                self.v.path_clearance[b].push((clear, short));
+                let stable_near = sum_vars(
+                    self.v.box_mode[b][t.saturating_sub(1)..=t + 1]
+                        .iter()
+                        .map(|m| &m[0]),
+                );
+                self.m
+                    .ge(Expr::from(clear) + short - PATH_CLEARANCE * (1.0 - stable_near));
+                let world = self.world;
+                let gap = |r: usize, n: [f64; 3]| {
+                    if world.keeps_clearance(r, n) {
+                        n.iter().map(|c| c.abs()).sum::<f64>() * Expr::from(clear)
+                    } else {
+                        Expr::zero()
+                    }
+                };
                 for (r, &delta) in regs.iter().enumerate() {
                     for point in [p, q] {
-                        self.inside_region(delta, r, half, 0.0, |n| dot_var(n, point));
+                        self.inside_region(delta, r, half, PATH_CLEARANCE, |n| {
+                            dot_var(n, point) + gap(r, n)
+                        });
                     }
-                    self.inside_region(delta, r, half, slack, |n| {
+                    self.inside_region(delta, r, half, slack + PATH_CLEARANCE, |n| {
                         0.5 * (dot_var(n, p) + dot_var(n, q))
                             + (dt / 4.0) * (dot_var(n, v) - dot_var(n, arr))
+                            + gap(r, n)
                     });
                 }
                 self.v.box_path_region[b].push(regs);

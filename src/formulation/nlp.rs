@@ -511,10 +511,7 @@ impl<'a> NlpBuilder<'a> {
 
     fn fix3(&mut self, v: Var3, value: [f64; 3]) {
         for k in 0..3 {
-            let i = v[k].index();
-            self.model.lower[i] = value[k];
-            self.model.upper[i] = value[k];
-            self.model.initial[i] = value[k];
+            self.model.fix(v[k], value[k]);
         }
     }
 
@@ -1117,7 +1114,7 @@ impl<'a> NlpBuilder<'a> {
                     );
                 }
             }
-            self.box_path(t, dt[t], &modes[t], &modes[t + 1]);
+            self.box_path(t, dt[t], modes);
             self.box_pairs_apart(t, dt[t], &modes[t]);
             self.joint_speed_between(t, dt[t], &modes[t], &modes[t + 1]);
             for l in 0..s.units.count {
@@ -1180,14 +1177,18 @@ impl<'a> NlpBuilder<'a> {
     /// path). Rows that the knots' own region rows already give are left
     /// out (a repeated active row would make the gradients dependent), and
     /// so is the middle point of a box at rest at t (it is p[t]).
-    fn box_path(&mut self, t: usize, dt: f64, modes_t: &StepModes, modes_next: &StepModes) {
+    fn box_path(&mut self, t: usize, dt: f64, modes: &[StepModes]) {
         let s = self.s;
+        let (modes_t, modes_next) = (&modes[t], &modes[t + 1]);
         for (b, spec) in s.boxes.iter().enumerate() {
             let Some(r) = modes_t.box_path_regions.get(b).copied().flatten() else {
                 continue;
             };
             let half = [spec.size[0] / 2.0, spec.size[1] / 2.0, spec.size[2] / 2.0];
-            let facets = self.world.regions[r].shrunk_facets(half);
+            let moving = modes[t.saturating_sub(1)..=t + 1]
+                .iter()
+                .all(|m| m.box_modes[b] != BoxMode::Stable);
+            let facets = self.world.path_facets(r, half, moving);
             let (k0, k1) = (&self.knots[t], &self.knots[t + 1]);
             let (p0, p1) = (vec3(k0.box_position[b]), vec3(k1.box_position[b]));
             let v0 = k0.box_velocity[b].expect("set by add_couplings");
@@ -1252,6 +1253,32 @@ impl<'a> NlpBuilder<'a> {
                 self.model.le(c.clone() - e.clone(), fam(Family::Collision));
             }
             self.box_pair_planes.push(plane);
+        }
+    }
+
+    /// Knot `k`'s boxes on the sides of the MIP's separating planes of the
+    /// steps that end and start at it (`sides` as in
+    /// [`StepModes::box_pair_sides`]): σ·(p_b1 − p_b2)_axis ≥ (h_b1 + h_b2)_axis
+    /// with h the boxes' half sizes. The one-knot form of the path rows
+    /// polish adds, for a knot NLP that sees no neighbour; a side chosen by
+    /// both steps gives one row.
+    pub fn boxes_apart_at<'s>(
+        &mut self,
+        k: usize,
+        sides: impl IntoIterator<Item = &'s (usize, usize, usize, f64)>,
+    ) {
+        let mut seen = std::collections::BTreeSet::new();
+        for &(b1, b2, axis, sign) in sides {
+            if !seen.insert((b1, b2, axis, sign.to_bits())) {
+                continue;
+            }
+            let p = &self.knots[k].box_position;
+            let (a, b) = (p[b1][axis], p[b2][axis]);
+            let reach = (self.s.boxes[b1].size[axis] + self.s.boxes[b2].size[axis]) / 2.0;
+            self.model.le(
+                reach - sign * (Expr::from(a) - Expr::from(b)),
+                fam(Family::Collision),
+            );
         }
     }
 

@@ -22,6 +22,17 @@ pub const BOX_FACES: usize = 4;
 /// soft-contact simulator does not slide it. The checker tests the cone of μ.
 pub const LANDING_MARGIN: f64 = 0.9;
 
+/// The gap (m) a box in motion keeps from the faces of the region that
+/// holds its path: over a step t → t+1 at whose knots t−1, t and t+1 the
+/// box is not stable, the planner keeps the path's Bézier hull with the box
+/// inflated by this much inside one region, so that a moving box does not
+/// graze a ledge it passes (a simulator's box meets the ledge's edge, tips
+/// and falls). The floor of a ground region is exempt
+/// ([`World::keeps_clearance`]). A box that rests at knot t−1 stands there
+/// at knot t still (a stable box takes no force), so that step is exempt
+/// too. The checker tests the paths without it.
+pub const PATH_CLEARANCE: f64 = 0.005;
+
 /// One end of a unit; either may latch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum End {
@@ -150,6 +161,30 @@ pub struct World {
 }
 
 impl World {
+    /// Whether a moving box keeps [`PATH_CLEARANCE`] from the facet of
+    /// region `r` with outward `normal`: from every facet but a ground
+    /// region's floor, which a carried box may skim (its contact there is
+    /// a plane under it that takes no load, where an edge across its way
+    /// would stop it).
+    pub fn keeps_clearance(&self, r: usize, normal: [f64; 3]) -> bool {
+        !(self.floors[r].is_some() && normal[2] < -1.0 + 1e-9)
+    }
+
+    /// The facets of region `r` that keep the centre of a box of half
+    /// extents `half` inside it, each moved in by ‖n‖₁·[`PATH_CLEARANCE`]
+    /// where the box is `moving` and the facet [keeps
+    /// clearance](World::keeps_clearance).
+    pub fn path_facets(&self, r: usize, half: [f64; 3], moving: bool) -> Vec<Facet> {
+        let mut facets = self.regions[r].shrunk_facets(half);
+        for f in facets
+            .iter_mut()
+            .filter(|f| moving && self.keeps_clearance(r, f.normal))
+        {
+            f.offset -= f.normal.iter().map(|c| c.abs()).sum::<f64>() * PATH_CLEARANCE;
+        }
+        facets
+    }
+
     /// Builds the geometry of a validated scenario.
     pub fn new(scenario: &Scenario) -> World {
         let regions: Vec<Polytope> = scenario

@@ -46,6 +46,14 @@ impl NlpModel {
         self.var(value, value, value)
     }
 
+    /// Fixes an existing variable at `value` (both bounds and the start).
+    pub fn fix(&mut self, v: Var, value: f64) {
+        let i = v.index();
+        self.lower[i] = value;
+        self.upper[i] = value;
+        self.initial[i] = value;
+    }
+
     /// lower ≤ e ≤ upper.
     pub fn range(&mut self, e: Expr, lower: f64, upper: f64, family: usize) {
         self.rows.push(NlpRow {

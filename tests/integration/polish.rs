@@ -191,3 +191,87 @@ fn the_plane_between_two_boxes_is_placed_for_the_states_measured() {
     let (_, overlap) = measured(0.0);
     assert!((overlap - 0.02).abs() < 1e-9, "{overlap}");
 }
+
+/// A knot NLP of ADMM sees no neighbour, so it keeps its boxes on the sides
+/// of the MIP's planes of the two steps that meet at it (box a on the −y
+/// side of b: a_y + 0.3 ≤ b_y), one row for a side both steps chose; the
+/// box b, stable at both knots, stands where the MIP has it.
+#[test]
+fn a_knot_nlp_keeps_its_boxes_on_the_sides_the_mip_chose() {
+    use limms::formulation::nlp::{KnotState, NlpBuilder};
+    use limms::formulation::{Family, StepModes};
+
+    let mut s = Scenario::from_toml(
+        include_str!("../scenarios/two-boxes.toml"),
+        "two-boxes.toml",
+    )
+    .unwrap();
+    s.units.count = 0;
+    let world = World::new(&s);
+    let apart = vec![(0, 1, 1, -1.0)];
+    let modes = StepModes {
+        box_modes: vec![BoxMode::Manipulated, BoxMode::Stable],
+        box_regions: vec![0, 0],
+        box_path_regions: vec![Some(0); 2],
+        box_pair_sides: apart.clone(),
+        unit_modes: Vec::new(),
+        point_regions: Vec::new(),
+        ground_contact: Vec::new(),
+        wall: Vec::new(),
+        box_anchor: Vec::new(),
+        opening: Vec::new(),
+        chains: Vec::new(),
+    };
+    let state = |a_y: f64| KnotState {
+        box_position: vec![[0.85, a_y, 0.3], [0.85, 0.26, 0.15]],
+        box_velocity: vec![[0.0; 3]; 2],
+        ..KnotState::default()
+    };
+    let mut nb = NlpBuilder::new(&s, &world);
+    let k = nb.add_knot(1, &modes, &state(-0.35));
+    let rows = nb.model.rows.len();
+    nb.boxes_apart_at(k, apart.iter().chain(&apart));
+    assert_eq!(nb.model.rows.len(), rows + 1);
+    let collision = |a_y: f64| {
+        let mut x = nb.model.initial.clone();
+        nb.knots[k].write(&state(a_y), &[[0.0; 3]; 2], &mut x);
+        nb.model
+            .violations(&x, Family::ALL.len(), Family::Bounds.index())[Family::Collision.index()]
+    };
+    // Touching (a's +y face at b's −y face, 0.11) is apart; 4 cm further
+    // is 4 cm into b.
+    assert!(collision(-0.04) < 1e-12, "{}", collision(-0.04));
+    assert!((collision(0.0) - 0.04).abs() < 1e-9, "{}", collision(0.0));
+}
+
+/// A moving box keeps [`PATH_CLEARANCE`] from every facet of its path's
+/// region but the floor of a ground region, over which a carried box may
+/// skim: in light-box the air above the ledge's height keeps it at its
+/// bottom (its floor runs into the ledge's edge at x = 1.8), the lower
+/// floor region at its sides and top but not at its floor.
+#[test]
+fn a_moving_box_keeps_clearance_from_every_face_but_a_ground_floor() {
+    use limms::model::PATH_CLEARANCE;
+    let s = Scenario::load("light-box").unwrap();
+    let world = World::new(&s);
+    let region = |name: &str| s.regions.iter().position(|r| r.name == name).unwrap();
+    let half = [0.15; 3];
+    for name in ["floor", "ledge", "air"] {
+        let r = region(name);
+        let still = world.path_facets(r, half, false);
+        let moving = world.path_facets(r, half, true);
+        assert_eq!(still, world.regions[r].shrunk_facets(half));
+        for (a, b) in still.iter().zip(&moving) {
+            assert_eq!(a.normal, b.normal);
+            let floor = a.normal[2] < -1.0 + 1e-9;
+            let exempt = floor && name != "air";
+            let inward = a.offset - b.offset;
+            let expected = if exempt { 0.0 } else { PATH_CLEARANCE };
+            assert!(
+                (inward - expected).abs() < 1e-12,
+                "{name} facet {:?}: moved in by {inward}",
+                a.normal
+            );
+        }
+    }
+}
