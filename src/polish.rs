@@ -254,6 +254,19 @@ fn track_pose(nb: &mut NlpBuilder, k: usize, target: &KnotState) {
     }
 }
 
+/// The joint speed limit of a sub-knot under `--joint-speed enforce`: the
+/// states of its units at the two knots of its step (fixed) and the step's
+/// Δt. Each half step turns every joint by at most ω·(Δt/2)/1.5, as polish
+/// holds a whole step to ω·Δt/1.5, so the exported curve through the
+/// sub-knot keeps the limit too.
+#[derive(Debug, Clone)]
+pub struct SubKnotSpeed {
+    /// The states at knots t and t+1.
+    pub knots: [KnotState; 2],
+    /// Δt of step t → t+1, s.
+    pub dt: f64,
+}
+
 /// Solves one sub-knot (the middle of a step, `crate::sub_knots`) with the
 /// per-knot NLP of knot `t`: `modes` are the latches that hold over the
 /// step, with no contact force (every box latch in `modes.opening`), the
@@ -261,13 +274,18 @@ fn track_pose(nb: &mut NlpBuilder, k: usize, target: &KnotState) {
 /// the joint points, link axes and bend axes track `start`'s (the warm
 /// start). A near miss is
 /// restarted warm from where it stopped, as a polished knot is, while it
-/// improves (a warm restart that does not is repeated cold). Returns the best state and its largest violation.
+/// improves (a warm restart that does not is repeated cold). With
+/// `joint_speed`, every joint turns within the limit from both knots of
+/// the step ([`SubKnotSpeed`]). Returns the best state and its largest
+/// violation.
+#[allow(clippy::too_many_arguments)]
 pub fn solve_sub_knot(
     s: &Scenario,
     world: &World,
     t: usize,
     modes: &StepModes,
     start: &KnotState,
+    joint_speed: Option<&SubKnotSpeed>,
     backend: &dyn NlpBackend,
     settings: &NlpSettings,
 ) -> (KnotState, f64) {
@@ -277,7 +295,13 @@ pub fn solve_sub_knot(
     for _ in 0..=MAX_RESTARTS {
         let mut nb = NlpBuilder::new(s, world);
         nb.friction_pyramid = true;
+        nb.joint_speed = joint_speed.is_some();
         let k = nb.add_knot(t, modes, &from);
+        if let Some(speed) = joint_speed {
+            for knot in &speed.knots {
+                nb.joint_speed_from(k, knot, modes, modes, speed.dt / 2.0);
+            }
+        }
         nb.hold_box_and_forces(k, start);
         track_pose(&mut nb, k, start);
         track_rotations(&mut nb, k, start);

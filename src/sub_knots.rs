@@ -356,6 +356,22 @@ pub fn add_sub_knots(plan: &mut Plan, settings: &NlpSettings) -> Result<SubKnotR
                     traj.frames_at(&view.scenario.robot, l, time)
                 })
                 .collect();
+            // Under `--joint-speed enforce` the sub-knot keeps the limit
+            // from both knots of its step, as polish keeps it between them.
+            let speed = view.polish.joint_speed_enforced.then(|| {
+                let knot = |k: usize| {
+                    let mut st = p.start.clone();
+                    for (i, &l) in units.iter().enumerate() {
+                        (st.points[i], st.axes[i], st.bends[i]) =
+                            frames_pose(&view.steps[k].units[l].frames);
+                    }
+                    st
+                };
+                crate::polish::SubKnotSpeed {
+                    knots: [knot(t), knot(t + 1)],
+                    dt: view.scenario.step_durations()[t],
+                }
+            });
             let mut best: Option<(KnotState, f64)> = None;
             for from in [
                 Start::Interpolated,
@@ -388,6 +404,7 @@ pub fn add_sub_knots(plan: &mut Plan, settings: &NlpSettings) -> Result<SubKnotR
                     t,
                     &p.modes,
                     &start,
+                    speed.as_ref(),
                     &backend,
                     settings,
                 );
