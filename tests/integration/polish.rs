@@ -107,6 +107,40 @@ fn a_box_held_out_of_the_arms_reach_is_repaired_by_the_coupled_tail() {
     );
 }
 
+/// tests/scenarios/two-boxes.toml with no units: the collision rows are the
+/// two boxes' only.
+fn two_boxes_alone() -> Scenario {
+    let mut s = Scenario::from_toml(
+        include_str!("../scenarios/two-boxes.toml"),
+        "two-boxes.toml",
+    )
+    .unwrap();
+    s.units.count = 0;
+    s
+}
+
+/// The modes of a knot of [`two_boxes_alone`]: both boxes in the room, with
+/// these modes, path region and pair sides.
+fn two_box_modes(
+    box_modes: [BoxMode; 2],
+    sides: Vec<(usize, usize, usize, f64)>,
+    path: Option<usize>,
+) -> limms::formulation::StepModes {
+    limms::formulation::StepModes {
+        box_modes: box_modes.to_vec(),
+        box_regions: vec![0, 0],
+        box_path_regions: vec![path; 2],
+        box_pair_sides: sides,
+        unit_modes: Vec::new(),
+        point_regions: Vec::new(),
+        ground_contact: Vec::new(),
+        wall: Vec::new(),
+        box_anchor: Vec::new(),
+        opening: Vec::new(),
+        chains: Vec::new(),
+    }
+}
+
 /// Polish measures an iterate's violations (and so whether the planner takes
 /// it) by writing the polished knot states into the whole-horizon model. The
 /// plane x_k = c between two boxes' paths belongs to no knot, so it must be
@@ -118,30 +152,13 @@ fn a_box_held_out_of_the_arms_reach_is_repaired_by_the_coupled_tail() {
 #[test]
 fn the_plane_between_two_boxes_is_placed_for_the_states_measured() {
     use limms::formulation::nlp::{KnotState, NlpBuilder};
-    use limms::formulation::{Family, StepModes};
+    use limms::formulation::Family;
 
-    let mut s = Scenario::from_toml(
-        include_str!("../scenarios/two-boxes.toml"),
-        "two-boxes.toml",
-    )
-    .unwrap();
-    // No units: the collision rows are the two boxes' only.
-    s.units.count = 0;
+    let s = two_boxes_alone();
     let world = World::new(&s);
     // Box a (0) on the −y side of box b (1) over steps 0 → 1 and 1 → 2.
-    let modes = |sides: Vec<(usize, usize, usize, f64)>, path: Option<usize>| StepModes {
-        box_modes: vec![BoxMode::Stable; 2],
-        box_regions: vec![0, 0],
-        box_path_regions: vec![path; 2],
-        box_pair_sides: sides,
-        unit_modes: Vec::new(),
-        point_regions: Vec::new(),
-        ground_contact: Vec::new(),
-        wall: Vec::new(),
-        box_anchor: Vec::new(),
-        opening: Vec::new(),
-        chains: Vec::new(),
-    };
+    let stable = [BoxMode::Stable; 2];
+    let modes = |sides, path| two_box_modes(stable, sides, path);
     let apart = vec![(0, 1, 1, -1.0)];
     let modes = [
         modes(apart.clone(), Some(0)),
@@ -199,29 +216,16 @@ fn the_plane_between_two_boxes_is_placed_for_the_states_measured() {
 #[test]
 fn a_knot_nlp_keeps_its_boxes_on_the_sides_the_mip_chose() {
     use limms::formulation::nlp::{KnotState, NlpBuilder};
-    use limms::formulation::{Family, StepModes};
+    use limms::formulation::Family;
 
-    let mut s = Scenario::from_toml(
-        include_str!("../scenarios/two-boxes.toml"),
-        "two-boxes.toml",
-    )
-    .unwrap();
-    s.units.count = 0;
+    let s = two_boxes_alone();
     let world = World::new(&s);
     let apart = vec![(0, 1, 1, -1.0)];
-    let modes = StepModes {
-        box_modes: vec![BoxMode::Manipulated, BoxMode::Stable],
-        box_regions: vec![0, 0],
-        box_path_regions: vec![Some(0); 2],
-        box_pair_sides: apart.clone(),
-        unit_modes: Vec::new(),
-        point_regions: Vec::new(),
-        ground_contact: Vec::new(),
-        wall: Vec::new(),
-        box_anchor: Vec::new(),
-        opening: Vec::new(),
-        chains: Vec::new(),
-    };
+    let modes = two_box_modes(
+        [BoxMode::Manipulated, BoxMode::Stable],
+        apart.clone(),
+        Some(0),
+    );
     let state = |a_y: f64| KnotState {
         box_position: vec![[0.85, a_y, 0.3], [0.85, 0.26, 0.15]],
         box_velocity: vec![[0.0; 3]; 2],
