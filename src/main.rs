@@ -429,7 +429,21 @@ fn fail(e: Error) -> ExitCode {
     ExitCode::from(code_of(&e))
 }
 
+/// Restores the default action of SIGPIPE, which Rust programs ignore: a
+/// reader that closes the pipe early (`limms check PLAN | head`) then ends
+/// limms quietly, as it ends any Unix tool, instead of `println!`
+/// panicking on the broken pipe.
+fn quiet_on_broken_pipe() {
+    #[cfg(unix)]
+    // SAFETY: called first thing in main, before any thread starts; it
+    // only sets one signal's disposition to the default.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
 fn main() -> ExitCode {
+    quiet_on_broken_pipe();
     let cli = Cli::parse();
     match cli.command {
         Command::Scenarios => {
@@ -836,6 +850,27 @@ fn print_summary(p: &Plan) {
     println!(
         "  polish NLP ({})  {} variables, {} equality + {} inequality rows",
         st.nlp_solver, st.nlp_variables, st.nlp_equalities, st.nlp_inequalities
+    );
+    let held: Vec<usize> = (1..p.steps.len().saturating_sub(1))
+        .filter(|&t| !limms::sub_knots::followers(p, t).is_empty())
+        .collect();
+    let missing: Vec<String> = held
+        .iter()
+        .filter(|&&t| p.steps[t].sub_knot.is_none())
+        .map(|t| t.to_string())
+        .collect();
+    println!(
+        "  sub-knots            {} of {} held steps{}",
+        held.len() - missing.len(),
+        held.len(),
+        if missing.is_empty() {
+            String::new()
+        } else {
+            format!(
+                " (none solved at step {}: the checker interpolates the knots there)",
+                missing.join(", ")
+            )
+        }
     );
     println!(
         "  check                {} (max violation {:.3e}, tolerance {:.0e})",

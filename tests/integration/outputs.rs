@@ -296,3 +296,24 @@ fn absurd_residuals_still_plot() {
     let svg = limms::output::plots::convergence_svg(&plan, &dir.join("c.svg")).unwrap();
     assert!(svg.contains("<svg"), "{}", &svg[..svg.len().min(200)]);
 }
+
+/// A reader that closes the pipe before limms writes (`limms check PLAN |
+/// head -0`) ends limms by SIGPIPE, quietly, as any Unix tool: no panic
+/// about a broken pipe on stderr.
+#[cfg(unix)]
+#[test]
+fn a_closed_pipe_ends_limms_quietly() {
+    use std::os::unix::process::ExitStatusExt;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_limms"))
+        .args(["check", FIXTURE])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(out.status.signal(), Some(libc::SIGPIPE), "{:?}", out.status);
+}
