@@ -7,6 +7,7 @@
 // Index loops over x/y/z components and knots read like the math here.
 #![allow(clippy::needless_range_loop)]
 
+#[cfg(feature = "cbc")]
 extern crate cbc_src;
 
 pub mod admm;

@@ -228,7 +228,7 @@ struct SettingsArgs {
     /// the deterministic work bound.
     #[arg(long, default_value_t = 100)]
     mip_nodes: usize,
-    /// MIP solver.
+    /// MIP solver (`cbc` needs a build with `--features cbc`).
     #[arg(long, value_enum, default_value_t = MipArg::Highs)]
     mip: MipArg,
     /// When the MIP searches modes: in iteration 0 and after a stalled

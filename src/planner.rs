@@ -126,6 +126,7 @@ fn plan_until(
             EarlyStop::Interrupted
         }
     };
+    let mip_backend = settings.mip_solver.backend()?;
     crate::precheck::precheck(s)?;
     let world = World::new(s);
     let mut mip = MipFormulation::new(s, &world);
@@ -134,7 +135,6 @@ fn plan_until(
         mip.model.integer_count(),
         mip.model.rows.len(),
     );
-    let mip_backend = settings.mip_solver.backend();
     let nlp_backend = crate::solve::ripopt::Ripopt;
     // Try to polish every ADMM iterate, up to its first knot that stays
     // infeasible; stop at the first one that polishes to a plan that passes

@@ -1,6 +1,7 @@
 //! Solver layer: expressions, the MIP and NLP models, and one adapter per
 //! solver behind the small [`MipBackend`] / [`NlpBackend`] traits.
 
+#[cfg(feature = "cbc")]
 pub mod cbc;
 pub mod expr;
 pub mod highs;
@@ -24,11 +25,38 @@ pub enum MipSolverChoice {
 }
 
 impl MipSolverChoice {
-    /// The backend object.
-    pub fn backend(self) -> Box<dyn MipBackend> {
+    /// The backend object; CBC only in a build with the `cbc` feature
+    /// (otherwise an [`crate::error::Error::Invalid`] that says how to get it).
+    pub fn backend(self) -> crate::error::Result<Box<dyn MipBackend>> {
         match self {
-            MipSolverChoice::Cbc => Box::new(cbc::Cbc),
-            MipSolverChoice::Highs => Box::new(highs::Highs),
+            #[cfg(feature = "cbc")]
+            MipSolverChoice::Cbc => Ok(Box::new(cbc::Cbc)),
+            #[cfg(not(feature = "cbc"))]
+            MipSolverChoice::Cbc => Err(crate::error::Error::invalid(
+                "command line",
+                "--mip",
+                "cbc",
+                "highs: this build has no CBC (build limms with `--features cbc`, \
+                 e.g. `cargo build --release --features cbc`)",
+            )),
+            MipSolverChoice::Highs => Ok(Box::new(highs::Highs)),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cbc_is_there_exactly_when_built_with_its_feature() {
+        let cbc = MipSolverChoice::Cbc.backend();
+        assert_eq!(cbc.is_ok(), cfg!(feature = "cbc"));
+        if let Err(e) = cbc {
+            let message = e.to_string();
+            assert!(message.contains("--mip"), "{message}");
+            assert!(message.contains("--features cbc"), "{message}");
+        }
+        assert!(MipSolverChoice::Highs.backend().is_ok());
     }
 }

@@ -32,6 +32,7 @@ use limms::formulation::mip::{offers_mounting, MipFormulation, MipVars};
 use limms::formulation::{BoxMode, ContactKind, UnitMode};
 use limms::model::{End, World};
 use limms::scenario::Scenario;
+#[cfg(feature = "cbc")]
 use limms::solve::cbc::Cbc;
 use limms::solve::highs::Highs;
 use limms::solve::{MipBackend, MipSettings, MipStatus, Var};
@@ -189,8 +190,14 @@ fn arm_on_wall(v: &MipVars, t: usize, l: usize, e: End, w: usize) -> Fixes {
 
 // ---------------------------------------------------------------- runner
 
+/// HiGHS, and CBC where the build has it (`--features cbc`, as README's
+/// test command builds).
 fn backends() -> Vec<Box<dyn MipBackend>> {
-    vec![Box::new(Highs), Box::new(Cbc)]
+    vec![
+        Box::new(Highs),
+        #[cfg(feature = "cbc")]
+        Box::new(Cbc),
+    ]
 }
 
 fn settings() -> MipSettings {

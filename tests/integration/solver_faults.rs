@@ -174,6 +174,7 @@ fn a_mip_without_time_for_a_solution_is_a_solver_error() {
     }
 }
 
+#[cfg(feature = "cbc")]
 #[test]
 fn the_cli_exits_4_on_a_solver_failure() {
     let dir = std::env::temp_dir().join(format!("limms-fault-{}", std::process::id()));
