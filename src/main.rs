@@ -362,6 +362,8 @@ impl SettingsArgs {
             MipArg::Cbc => MipSolverChoice::Cbc,
             MipArg::Highs => MipSolverChoice::Highs,
         };
+        // A solver this build lacks is bad input: say so before any work.
+        settings.mip_solver.backend()?;
         Ok(self.config.bench_config().settings(&settings))
     }
 }

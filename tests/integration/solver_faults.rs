@@ -245,3 +245,27 @@ fn one_nlp_iteration_gives_a_plan_that_fails_the_checker_cleanly() {
         Err(e) => assert!(!e.to_string().is_empty()),
     }
 }
+
+/// In a build without the `cbc` feature, `--mip cbc` is bad input: exit 2
+/// before any work, with the field, the value and how to get CBC. (README's
+/// test command builds CBC, so there the CBC test above runs instead.)
+#[cfg(not(feature = "cbc"))]
+#[test]
+fn mip_cbc_without_the_feature_is_an_input_error() {
+    let dir = std::env::temp_dir().join(format!("limms-no-cbc-{}", std::process::id()));
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_limms"))
+        .args(["plan", "hardware-lift", "--mip", "cbc", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("`--mip` = cbc"), "{stderr}");
+    assert!(stderr.contains("--features cbc"), "{stderr}");
+    assert!(
+        out.stdout.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    assert!(!dir.exists());
+}
