@@ -1030,7 +1030,7 @@ impl Builder<'_> {
                 self.m.eq(sum_vars(&regs) - 1.0);
                 // A box not stable at knots t−1, t and t+1 keeps
                 // PATH_CLEARANCE from the region's faces (but a ground
-                // floor, `World::keeps_clearance`): each facet moves in
+                // floor, `World::clearance_inset`): each facet moves in
                 // by ‖n‖₁·c for a clearance c with c + short ≥
                 // PATH_CLEARANCE·(1 − Σ z_stable over those knots). c is
                 // held at 0 until `enable_path_clearance` frees it up to
@@ -1047,11 +1047,9 @@ impl Builder<'_> {
                     .ge(Expr::from(clear) + short - PATH_CLEARANCE * (1.0 - stable_near));
                 let world = self.world;
                 let gap = |r: usize, n: [f64; 3]| {
-                    if world.keeps_clearance(r, n) {
-                        n.iter().map(|c| c.abs()).sum::<f64>() * Expr::from(clear)
-                    } else {
-                        Expr::zero()
-                    }
+                    world
+                        .clearance_inset(r, n)
+                        .map_or_else(Expr::zero, |inset| inset * Expr::from(clear))
                 };
                 for (r, &delta) in regs.iter().enumerate() {
                     for point in [p, q] {

@@ -28,7 +28,7 @@ pub const LANDING_MARGIN: f64 = 0.9;
 /// inflated by this much inside one region, so that a moving box does not
 /// graze a ledge it passes (a simulator's box meets the ledge's edge, tips
 /// and falls). The floor of a ground region is exempt
-/// ([`World::keeps_clearance`]). A box that rests at knot t−1 stands there
+/// ([`World::clearance_inset`]). A box that rests at knot t−1 stands there
 /// at knot t still (a stable box takes no force), so that step is exempt
 /// too. The checker tests the paths without it.
 pub const PATH_CLEARANCE: f64 = 0.005;
@@ -161,26 +161,29 @@ pub struct World {
 }
 
 impl World {
-    /// Whether a moving box keeps [`PATH_CLEARANCE`] from the facet of
-    /// region `r` with outward `normal`: from every facet but a ground
-    /// region's floor, which a carried box may skim (its contact there is
-    /// a plane under it that takes no load, where an edge across its way
-    /// would stop it).
-    pub fn keeps_clearance(&self, r: usize, normal: [f64; 3]) -> bool {
-        !(self.floors[r].is_some() && normal[2] < -1.0 + 1e-9)
+    /// How far, per metre of clearance, a moving box's centre moves in from
+    /// the facet of region `r` with outward `normal`: ‖n‖₁ (the box's
+    /// support grows by c along every axis), or `None` for a ground
+    /// region's floor, which a carried box may skim (its contact there is a
+    /// plane under it that takes no load, where an edge across its way
+    /// would stop it). The MIP and the NLPs both inset facets by this.
+    pub fn clearance_inset(&self, r: usize, normal: [f64; 3]) -> Option<f64> {
+        let floor = self.floors[r].is_some() && normal[2] < -1.0 + 1e-9;
+        (!floor).then(|| normal.iter().map(|c| c.abs()).sum())
     }
 
     /// The facets of region `r` that keep the centre of a box of half
-    /// extents `half` inside it, each moved in by ‖n‖₁·[`PATH_CLEARANCE`]
-    /// where the box is `moving` and the facet [keeps
-    /// clearance](World::keeps_clearance).
+    /// extents `half` inside it, each moved in by its
+    /// [`World::clearance_inset`] times [`PATH_CLEARANCE`] where the box is
+    /// `moving`.
     pub fn path_facets(&self, r: usize, half: [f64; 3], moving: bool) -> Vec<Facet> {
         let mut facets = self.regions[r].shrunk_facets(half);
-        for f in facets
-            .iter_mut()
-            .filter(|f| moving && self.keeps_clearance(r, f.normal))
-        {
-            f.offset -= f.normal.iter().map(|c| c.abs()).sum::<f64>() * PATH_CLEARANCE;
+        if moving {
+            for f in &mut facets {
+                if let Some(inset) = self.clearance_inset(r, f.normal) {
+                    f.offset -= inset * PATH_CLEARANCE;
+                }
+            }
         }
         facets
     }
