@@ -356,22 +356,31 @@ pub fn add_sub_knots(plan: &mut Plan, settings: &NlpSettings) -> Result<SubKnotR
                     traj.frames_at(&view.scenario.robot, l, time)
                 })
                 .collect();
+            // `p.start` with the followers in these poses (in `units` order).
+            let posed = |poses: Vec<Pose>| {
+                let mut st = p.start.clone();
+                for (i, pose) in poses.into_iter().enumerate() {
+                    (st.points[i], st.axes[i], st.bends[i]) = pose;
+                }
+                st
+            };
+            let at_knot = |k: usize| {
+                posed(
+                    units
+                        .iter()
+                        .map(|&l| frames_pose(&view.steps[k].units[l].frames))
+                        .collect(),
+                )
+            };
             // Under `--joint-speed enforce` the sub-knot keeps the limit
             // from both knots of its step, as polish keeps it between them.
-            let speed = view.polish.joint_speed_enforced.then(|| {
-                let knot = |k: usize| {
-                    let mut st = p.start.clone();
-                    for (i, &l) in units.iter().enumerate() {
-                        (st.points[i], st.axes[i], st.bends[i]) =
-                            frames_pose(&view.steps[k].units[l].frames);
-                    }
-                    st
-                };
-                crate::polish::SubKnotSpeed {
-                    knots: [knot(t), knot(t + 1)],
+            let speed = view
+                .polish
+                .joint_speed_enforced
+                .then(|| crate::polish::SubKnotSpeed {
+                    knots: [at_knot(t), at_knot(t + 1)],
                     dt: view.scenario.step_durations()[t],
-                }
-            });
+                });
             let mut best: Option<(KnotState, f64)> = None;
             for from in [
                 Start::Interpolated,
@@ -379,25 +388,17 @@ pub fn add_sub_knots(plan: &mut Plan, settings: &NlpSettings) -> Result<SubKnotR
                 Start::Knot(t),
                 Start::Knot(t + 1),
             ] {
-                let mut start = p.start.clone();
-                let mut usable = true;
-                for (i, &l) in units.iter().enumerate() {
-                    let pose = match from {
-                        Start::Mean => continue,
-                        Start::Interpolated => match &interpolated[i] {
-                            Some(f) => frames_pose(f),
-                            None => {
-                                usable = false;
-                                break;
-                            }
-                        },
-                        Start::Knot(k) => frames_pose(&view.steps[k].units[l].frames),
-                    };
-                    (start.points[i], start.axes[i], start.bends[i]) = pose;
-                }
-                if !usable {
-                    continue;
-                }
+                let start = match from {
+                    Start::Mean => p.start.clone(),
+                    Start::Knot(k) => at_knot(k),
+                    Start::Interpolated => {
+                        let poses = interpolated.iter().map(|f| f.as_deref().map(frames_pose));
+                        match poses.collect::<Option<Vec<Pose>>>() {
+                            Some(poses) => posed(poses),
+                            None => continue,
+                        }
+                    }
+                };
                 let (st, worst) = crate::polish::solve_sub_knot(
                     &p.scenario,
                     &world,
