@@ -174,10 +174,17 @@ enum Command {
     },
     /// Replay the plan's boxes in MuJoCo under the plan's contact forces and
     /// judge them (README "Physics replay"): write simulation.json, print one
-    /// line per box; exit 0 when every box passes, 1 when one fails.
+    /// line per box; exit 0 when every box passes, 1 when one fails. With
+    /// --execute, the units execute the plan instead: servo-driven joints
+    /// within the joint speed and torque limits, latches as welds, the boxes
+    /// moved only by the units; writes execution.json.
     Simulate {
         /// plan.json to simulate.
         plan: PathBuf,
+        /// Execute the plan with actuated units (execution.json) instead of
+        /// replaying the boxes under the plan's forces.
+        #[arg(long)]
+        execute: bool,
         /// Python interpreter with the pinned `mujoco` (default:
         /// $LIMMS_PYTHON, else python3).
         #[arg(long)]
@@ -185,7 +192,8 @@ enum Command {
         /// Seconds to simulate after the last knot (> 0, ≤ 60).
         #[arg(long, default_value_t = limms::simulate::DEFAULT_SETTLE, allow_negative_numbers = true)]
         settle: f64,
-        /// Report file (default: simulation.json beside the plan).
+        /// Report file (default: simulation.json, with --execute
+        /// execution.json, beside the plan).
         #[arg(long)]
         out: Option<PathBuf>,
     },
@@ -510,10 +518,11 @@ fn main() -> ExitCode {
         Command::Render { plan, out } => run_render(&plan, out),
         Command::Simulate {
             plan,
+            execute,
             python,
             settle,
             out,
-        } => run_simulate(&plan, python, settle, out),
+        } => run_simulate(&plan, execute, python, settle, out),
         Command::Export {
             plan,
             rate,
@@ -1213,8 +1222,94 @@ fn run_export(
     }
 }
 
+/// `limms simulate --execute`: prints the executed clock, every box, the
+/// worst latch gap and every servo that reached its limit.
+fn run_execute(
+    path: &Path,
+    plan: &limms::output::plan::Plan,
+    settings: &limms::simulate::SimulateSettings,
+    out: Option<PathBuf>,
+) -> ExitCode {
+    use limms::output::simulation::{write_execution, EXECUTION_FILE};
+    let report = match limms::simulate::execute::execute(plan, settings) {
+        Ok(r) => r,
+        Err(e) => return fail(e),
+    };
+    let out = out.unwrap_or_else(|| plan_dir(path).join(EXECUTION_FILE));
+    if let Err(e) = write_execution(&out, &report) {
+        return fail(e);
+    }
+    let c = &report.clock;
+    println!(
+        "MuJoCo {}: step {} s; the units execute the plan on {} clock ({:.3} s, the plan {:.3} s), settle {} s",
+        report.engine.mujoco_version,
+        report.engine.timestep,
+        if c.retimed { "the retimed" } else { "the plan's" },
+        c.duration,
+        c.plan_duration,
+        report.settle
+    );
+    for b in &report.boxes {
+        let [x, y, z] = b.final_position;
+        println!(
+            "box {}: worst deviation {:.4} m (knot {}), final speed {:.3} m/s, final position ({x:.3}, {y:.3}, {z:.3}), inside goal {}",
+            b.name,
+            b.worst_deviation,
+            b.worst_knot,
+            b.final_speed,
+            if b.inside_goal { "yes" } else { "no" },
+        );
+    }
+    if let Some(w) = report
+        .latches
+        .iter()
+        .max_by(|a, b| a.worst.total_cmp(&b.worst))
+    {
+        println!(
+            "latches: worst gap {:.4} m ({}, knot {})",
+            w.worst, w.name, w.worst_knot
+        );
+    }
+    for u in &report.units {
+        let (k, worst) = u
+            .joints
+            .iter()
+            .map(|j| (j.joint, j.max_torque))
+            .fold((0, 0.0), |b, j| if j.1 > b.1 { j } else { b });
+        let at_limit: Vec<String> = u
+            .joints
+            .iter()
+            .filter(|j| j.saturated > 0.0)
+            .map(|j| {
+                format!(
+                    "joint {} {:.3} s (longest {:.3} s)",
+                    j.joint, j.saturated, j.longest_saturation
+                )
+            })
+            .collect();
+        println!(
+            "{}: largest torque {worst:.2} N·m (joint {k}), largest tracking error {:.4} rad; at the limit: {}",
+            u.name,
+            u.joints.iter().map(|j| j.max_error).fold(0.0, f64::max),
+            if at_limit.is_empty() { "none".to_string() } else { at_limit.join(", ") }
+        );
+    }
+    for f in &report.failures {
+        println!("  {f}");
+    }
+    println!("wrote {}", out.display());
+    if report.passed {
+        println!("the executed plan agrees with the plan");
+        ExitCode::SUCCESS
+    } else {
+        println!("the executed plan does NOT agree with the plan");
+        ExitCode::from(exit::CHECK_FAILED)
+    }
+}
+
 fn run_simulate(
     path: &Path,
+    execute: bool,
     python: Option<PathBuf>,
     settle: f64,
     out: Option<PathBuf>,
@@ -1236,6 +1331,9 @@ fn run_simulate(
         python: python.unwrap_or_else(default_python),
         settle,
     };
+    if execute {
+        return run_execute(path, &p, &settings, out);
+    }
     let report = match simulate(&p, &settings) {
         Ok(r) => r,
         Err(e) => return fail(e),

@@ -110,6 +110,17 @@ struct Attempt {
     warm: bool,
 }
 
+impl Attempt {
+    /// A cold start at `start`, tracking `target`.
+    fn cold(start: KnotState, target: KnotState) -> Attempt {
+        Attempt {
+            start,
+            target,
+            warm: false,
+        }
+    }
+}
+
 /// The ADMM iterate's guess of knot t: unit poses from the NLPs, box states,
 /// forces and latch moments from the fixed-mode LP.
 fn guess(admm: &AdmmOutcome, t: usize) -> KnotState {
@@ -440,11 +451,7 @@ pub fn polish(
         // Attempts: from the ADMM pose; then, when that fails (typically a
         // speed limit to the knot before), from the previous knot's polished
         // pose, tracking the ADMM pose and then the previous pose.
-        let cold = |start: KnotState, target: KnotState| Attempt {
-            start,
-            target,
-            warm: false,
-        };
+        let cold = Attempt::cold;
         let mut attempts = vec![cold(g.clone(), g.clone())];
         if t > 0 {
             let mut from_prev = g.clone();
@@ -487,88 +494,15 @@ pub fn polish(
                 }
             }
         }
-        let mut best: Option<(f64, KnotState, NlpStatus)> = None;
-        let mut attempts = std::collections::VecDeque::from(attempts);
-        let mut restarts = 0;
-        let warm_settings = NlpSettings {
-            warm_start: true,
-            ..settings.clone()
-        };
-        while let Some(Attempt {
-            start,
-            target,
-            warm,
-        }) = attempts.pop_front()
-        {
-            let mut nb = NlpBuilder::new(s, world);
-            nb.friction_pyramid = true;
-            nb.joint_speed = enforce;
-            nb.joint_torque = admm.joint_torque;
-            let k = nb.add_knot(t, modes, &start);
-            nb.hold_box_and_forces(k, &g);
-            if t > 0 && enforce {
-                nb.joint_speed_from(k, &states[t - 1], &admm.modes[t - 1], modes, dt[t - 1]);
-            }
-            if t > 0 {
-                let free_both: Vec<bool> = (0..s.units.count)
-                    .map(|l| {
-                        modes.unit_modes[l] == UnitMode::Free
-                            && admm.modes[t - 1].unit_modes[l] == UnitMode::Free
-                    })
-                    .collect();
-                nb.speed_from(k, &states[t - 1], dt[t - 1], &free_both);
-            }
-            track_pose(&mut nb, k, &target);
-            let kv = nb.knots[k].clone();
-            nb.add_proximal();
-            let compiled = CompiledNlp::new(&nb.model);
-            let sol = backend.solve(&compiled, if warm { &warm_settings } else { settings });
-            iterations += sol.iterations;
-            time_limits += usize::from(sol.status == NlpStatus::TimeLimit);
-            let per_family = violations(&nb.model, &sol.x);
-            let (worst_family, worst) = per_family
-                .iter()
-                .enumerate()
-                .fold((0, 0.0), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
-            if std::env::var("LIMMS_DEBUG").is_ok() {
-                eprintln!(
-                    "polish knot {t}{}: {:?} it {} {:.2}s worst {worst:.2e} ({:?})",
-                    if warm { " (warm)" } else { "" },
-                    sol.status,
-                    sol.iterations,
-                    sol.seconds,
-                    Family::ALL[worst_family]
-                );
-            }
-            let mut st = kv.read(&sol.x);
-            st.box_velocity = g.box_velocity.clone();
-            // A near miss (an `Acceptable` stop, a failed line search or the
-            // iteration limit close to the end) usually finishes when
-            // restarted from where it stopped, as long as it keeps improving.
-            // The restart is warm (it stays near the point); when a warm
-            // restart does not improve, the same point is restarted cold.
-            let improved = best.as_ref().is_none_or(|b| worst < b.0);
-            if worst > TOLERANCE && restarts < MAX_RESTARTS {
-                if worst <= REFINE_BELOW && improved {
-                    restarts += 1;
-                    attempts.push_front(Attempt {
-                        start: st.clone(),
-                        target,
-                        warm: true,
-                    });
-                } else if warm {
-                    restarts += 1;
-                    attempts.push_front(cold(start, target));
-                }
-            }
-            if improved {
-                best = Some((worst, st, sol.status.clone()));
-            }
-            if worst <= TOLERANCE {
-                break;
-            }
-        }
-        let (worst, st, st_status) = best.expect("at least one attempt");
+        let prev = (t > 0).then(|| Neighbour {
+            state: &states[t - 1],
+            modes: &admm.modes[t - 1],
+            dt: dt[t - 1],
+        });
+        let solved = solve_knot(&horizon, backend, settings, t, &g, attempts, prev, None);
+        iterations += solved.iterations;
+        time_limits += solved.time_limits;
+        let (mut worst, mut st, mut st_status) = (solved.worst, solved.state, solved.status);
         if worst > TOLERANCE && failed_knot.is_none() && scope == PolishScope::UntilFirstFailure {
             // The box held where the fixed-mode LP put it may be out of the
             // legs' reach: solve the rest of the horizon as one coupled NLP
@@ -584,6 +518,25 @@ pub fn polish(
                 arrivals.extend(done.arrivals);
                 coupled_from = Some(done.from);
                 break;
+            }
+        }
+        if worst > TOLERANCE && enforce && t > 1 {
+            // When no coupled tail passes, the limit to the knot before may
+            // be what no start meets: the knots before move towards this
+            // one (hardware-lift's knot 5 with the joint torques held too,
+            // where the tip reaches the wall from a mounted pose that ADMM
+            // left far from it).
+            if let Some(swept) = sweep_back(&horizon, backend, settings, t, &g, &states) {
+                iterations += swept.iterations;
+                time_limits += swept.time_limits;
+                if swept.worst <= TOLERANCE {
+                    let from = t - (swept.states.len() - 1);
+                    states.truncate(from);
+                    let mut new = swept.states;
+                    st = new.pop().expect("the sweep ends at knot t");
+                    states.extend(new);
+                    (worst, st_status) = (swept.worst, NlpStatus::Optimal);
+                }
             }
         }
         if worst > TOLERANCE && failed_knot.is_none() {
@@ -610,6 +563,219 @@ pub fn polish(
         size,
         joint_speed,
     }
+}
+
+/// A knot a polished knot is tied to by the speed limits.
+#[derive(Clone, Copy)]
+struct Neighbour<'a> {
+    state: &'a KnotState,
+    modes: &'a StepModes,
+    /// The step between the two knots, s.
+    dt: f64,
+}
+
+/// The best of a knot's attempts.
+struct SolvedKnot {
+    /// Its largest violation.
+    worst: f64,
+    state: KnotState,
+    status: NlpStatus,
+    iterations: usize,
+    time_limits: usize,
+}
+
+/// Polishes knot t: its attempts in order (each near miss restarted, see
+/// [`MAX_RESTARTS`]) until one is feasible to [`TOLERANCE`], with the box and
+/// forces held at `g`'s and the speed limits to the neighbouring knots
+/// given; returns the best attempt.
+#[allow(clippy::too_many_arguments)]
+fn solve_knot(
+    h: &Horizon,
+    backend: &dyn NlpBackend,
+    settings: &NlpSettings,
+    t: usize,
+    g: &KnotState,
+    attempts: Vec<Attempt>,
+    prev: Option<Neighbour>,
+    next: Option<Neighbour>,
+) -> SolvedKnot {
+    let (s, world, admm, enforce) = (h.s, h.world, h.admm, h.joint_speed);
+    let modes = &admm.modes[t];
+    let (mut iterations, mut time_limits) = (0, 0);
+    let mut best: Option<(f64, KnotState, NlpStatus)> = None;
+    let mut attempts = std::collections::VecDeque::from(attempts);
+    let mut restarts = 0;
+    let warm_settings = NlpSettings {
+        warm_start: true,
+        ..settings.clone()
+    };
+    while let Some(Attempt {
+        start,
+        target,
+        warm,
+    }) = attempts.pop_front()
+    {
+        let mut nb = NlpBuilder::new(s, world);
+        nb.friction_pyramid = true;
+        nb.joint_speed = enforce;
+        nb.joint_torque = admm.joint_torque;
+        let k = nb.add_knot(t, modes, &start);
+        nb.hold_box_and_forces(k, g);
+        for n in prev.iter().chain(&next) {
+            if enforce {
+                nb.joint_speed_from(k, n.state, n.modes, modes, n.dt);
+            }
+            let free_both: Vec<bool> = (0..s.units.count)
+                .map(|l| {
+                    modes.unit_modes[l] == UnitMode::Free && n.modes.unit_modes[l] == UnitMode::Free
+                })
+                .collect();
+            nb.speed_from(k, n.state, n.dt, &free_both);
+        }
+        track_pose(&mut nb, k, &target);
+        let kv = nb.knots[k].clone();
+        nb.add_proximal();
+        let compiled = CompiledNlp::new(&nb.model);
+        let sol = backend.solve(&compiled, if warm { &warm_settings } else { settings });
+        iterations += sol.iterations;
+        time_limits += usize::from(sol.status == NlpStatus::TimeLimit);
+        let per_family = violations(&nb.model, &sol.x);
+        let (worst_family, worst) =
+            per_family
+                .iter()
+                .enumerate()
+                .fold((0, 0.0), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
+        if std::env::var("LIMMS_DEBUG").is_ok() {
+            eprintln!(
+                "polish knot {t}{}: {:?} it {} {:.2}s worst {worst:.2e} ({:?})",
+                if warm { " (warm)" } else { "" },
+                sol.status,
+                sol.iterations,
+                sol.seconds,
+                Family::ALL[worst_family]
+            );
+        }
+        let mut st = kv.read(&sol.x);
+        st.box_velocity = g.box_velocity.clone();
+        // A near miss (an `Acceptable` stop, a failed line search or the
+        // iteration limit close to the end) usually finishes when
+        // restarted from where it stopped, as long as it keeps improving.
+        // The restart is warm (it stays near the point); when a warm
+        // restart does not improve, the same point is restarted cold.
+        let improved = best.as_ref().is_none_or(|b| worst < b.0);
+        if worst > TOLERANCE && restarts < MAX_RESTARTS {
+            if worst <= REFINE_BELOW && improved {
+                restarts += 1;
+                attempts.push_front(Attempt {
+                    start: st.clone(),
+                    target,
+                    warm: true,
+                });
+            } else if warm {
+                restarts += 1;
+                attempts.push_front(Attempt::cold(start, target));
+            }
+        }
+        if improved {
+            best = Some((worst, st, sol.status.clone()));
+        }
+        if worst <= TOLERANCE {
+            break;
+        }
+    }
+    let (worst, state, status) = best.expect("at least one attempt");
+    SolvedKnot {
+        worst,
+        state,
+        status,
+        iterations,
+        time_limits,
+    }
+}
+
+/// Knots before a failed one that [`sweep_back`] may re-solve.
+const SWEEP_BACK: usize = 4;
+
+/// What [`sweep_back`] solved: knots `t − states.len() + 1 ..= t`.
+struct Swept {
+    states: Vec<KnotState>,
+    worst: f64,
+    iterations: usize,
+    time_limits: usize,
+}
+
+/// Knot t solved without the speed limits to the knot before, then the
+/// knots before it re-solved backwards, each within the limits of the knot
+/// after it, until one also meets those of its own polished predecessor
+/// (at most [`SWEEP_BACK`] knots, never knot 0). `None` when knot t fails
+/// on its own or no knot of the sweep joins the polished ones.
+fn sweep_back(
+    h: &Horizon,
+    backend: &dyn NlpBackend,
+    settings: &NlpSettings,
+    t: usize,
+    g: &KnotState,
+    done: &[KnotState],
+) -> Option<Swept> {
+    let (admm, dt) = (h.admm, h.s.step_durations());
+    let cold = |st: &KnotState| Attempt::cold(st.clone(), st.clone());
+    let own = solve_knot(h, backend, settings, t, g, vec![cold(g)], None, None);
+    let mut out = Swept {
+        worst: own.worst,
+        iterations: own.iterations,
+        time_limits: own.time_limits,
+        states: vec![own.state],
+    };
+    if own.worst > TOLERANCE {
+        return None;
+    }
+    for j in (t.saturating_sub(SWEEP_BACK).max(1)..t).rev() {
+        let next = Neighbour {
+            state: out.states.last().expect("knot t is solved"),
+            modes: &admm.modes[j + 1],
+            dt: dt[j],
+        };
+        let prev = Neighbour {
+            state: &done[j - 1],
+            modes: &admm.modes[j - 1],
+            dt: dt[j - 1],
+        };
+        let joined = solve_knot(
+            h,
+            backend,
+            settings,
+            j,
+            &done[j],
+            vec![cold(&done[j])],
+            Some(prev),
+            Some(next),
+        );
+        out.iterations += joined.iterations;
+        out.time_limits += joined.time_limits;
+        if joined.worst <= TOLERANCE {
+            out.states.push(joined.state);
+            out.states.reverse();
+            out.worst = joined.worst;
+            return Some(out);
+        }
+        let alone = solve_knot(
+            h,
+            backend,
+            settings,
+            j,
+            &done[j],
+            vec![cold(&done[j])],
+            None,
+            Some(next),
+        );
+        out.iterations += alone.iterations;
+        out.time_limits += alone.time_limits;
+        if alone.worst > TOLERANCE {
+            return None;
+        }
+        out.states.push(alone.state);
+    }
+    None
 }
 
 /// Knots before a failed one that the coupled tail also re-solves, so that

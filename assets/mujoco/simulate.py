@@ -45,7 +45,8 @@ on a face gets a contact patch of up to four points, as a rigid box has.
 
 Output (REPORT.json), measurements only; `limms simulate` judges them:
 
-    {"mujoco_version", "timestep", "solref", "solimp", "cone",
+    {"engine": {"mujoco_version", "timestep", "solref", "solimp", "cone",
+                "multiccd"},
      "boxes": [{"name", "samples": [{"knot", "time", "position",
                 "velocity", "tilt"}...], "end": {"time", "position",
                 "velocity", "tilt"}}]}
@@ -82,6 +83,13 @@ def contact_parameters(m):
             m.geom_condim[g] = 3
             m.geom_solref[g] = SOLREF
             m.geom_solimp[g] = SOLIMP
+
+
+def engine():
+    """The engine and contact model a report was measured with."""
+    return {"mujoco_version": mujoco.__version__, "timestep": TIMESTEP,
+            "solref": list(SOLREF), "solimp": list(SOLIMP), "cone": "elliptic",
+            "multiccd": True}
 
 
 def tilt(d, b):
@@ -151,15 +159,7 @@ def main():
             samples[i].append(sample(d, b, a, knot=t + 1))
     apply(len(steps) - 1, hold=[s["hold_last"] for s in loads["boxes"]])
     run(loads["settle"])
-    report = {
-        "mujoco_version": mujoco.__version__,
-        "timestep": TIMESTEP,
-        "solref": list(SOLREF),
-        "solimp": list(SOLIMP),
-        "cone": "elliptic",
-        "multiccd": True,
-        "boxes": [],
-    }
+    report = {"engine": engine(), "boxes": []}
     for i, (b, a) in enumerate(boxes):
         name = loads["boxes"][i]["name"]
         end = sample(d, b, a)

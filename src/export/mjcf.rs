@@ -58,6 +58,24 @@ pub const FLOOR_THICKNESS: f64 = 0.05;
 pub const WALL_PLATE: [f64; 2] = [0.3, 0.01];
 /// Simulation time step written into the scene, s.
 pub const TIMESTEP: f64 = 0.001;
+/// Rotor inertia reflected at every actuated joint, kg·m²: a small motor
+/// (~1e-6 kg·m²) behind a 100:1 gear, as the prototype's servos are
+/// geared (an assumption: the paper gives no motor data).
+pub const SERVO_ARMATURE: f64 = 0.01;
+/// Radius of an actuated unit's foot spheres, m.
+pub const FOOT_RADIUS: f64 = 0.005;
+/// Collision bit of the feet (and the affinity of the floors they stand on).
+const FOOT_BIT: u32 = 2;
+
+/// How the units move in a scene.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum UnitModel {
+    /// A mocap base and gravity-compensated chains posed by keyframes
+    /// ([`scene`]).
+    Kinematic,
+    /// Free bases, servo motors and feet ([`actuated_scene`]).
+    Actuated,
+}
 
 /// One weld of the latch schedule: a connection held from knot `first` to
 /// knot `last` (inclusive).
@@ -93,13 +111,27 @@ fn end_name(end: EndName) -> &'static str {
 }
 
 fn target_name(plan: &Plan, to: &Target) -> String {
+    match *to {
+        Target::Unit { unit, end } => format!("unit{unit}.{}", end_name(end)),
+        _ => target_site(plan, to),
+    }
+}
+
+/// The site at a unit's end: `unit<l>/base` or `unit<l>/tip`.
+pub fn end_site(l: usize, end: End) -> String {
+    format!("unit{l}/{}", end.name())
+}
+
+/// The site a latch target offers: `anchor:<name>`, `box:<name>/<face>` or
+/// a unit's [`end_site`].
+pub fn target_site(plan: &Plan, to: &Target) -> String {
     let s = &plan.scenario;
     match *to {
         Target::WallAnchor { anchor } => format!("anchor:{}", s.anchors[anchor].name),
         Target::BoxAnchor {
             box_index, face, ..
         } => format!("box:{}/{}", s.boxes[box_index].name, FACE_NAMES[face]),
-        Target::Unit { unit, end } => format!("unit{unit}.{}", end_name(end)),
+        Target::Unit { unit, end } => end_site(unit, end.into()),
     }
 }
 
@@ -159,6 +191,11 @@ pub fn latch_schedule(plan: &Plan) -> Vec<LatchWeld> {
         );
     }
     welds
+}
+
+/// Name of the weld that carries unit `l`'s base on its carrier.
+pub fn drive_name(l: usize) -> String {
+    format!("drive:unit{l}")
 }
 
 /// A body pose: origin and rotation (rows).
@@ -244,8 +281,23 @@ fn unit_rgba(l: usize) -> &'static str {
 }
 
 /// The body tree of unit `l`, posed at knot 0.
-fn unit_body(plan: &Plan, motion: &UnitMotion, l: usize) -> Element {
+fn unit_body(plan: &Plan, motion: &UnitMotion, l: usize, model: UnitModel) -> Element {
     let robot = &plan.scenario.robot;
+    let actuated = model == UnitModel::Actuated;
+    let foot = |end: End| {
+        Element::new("geom")
+            .attr("name", format!("unit{l}/foot:{}", end.name()))
+            .attr("type", "sphere")
+            .attr("size", FOOT_RADIUS)
+            .attr("pos", numbers(&end_point(plan, end)))
+            .attr("contype", FOOT_BIT)
+            .attr("conaffinity", 0)
+            .attr(
+                "friction",
+                numbers(&[plan.scenario.limits.friction, 0.005, 0.0001]),
+            )
+            .attr("rgba", unit_rgba(l))
+    };
     let link = |j: usize| {
         ghost(
             Element::new("geom")
@@ -268,35 +320,68 @@ fn unit_body(plan: &Plan, motion: &UnitMotion, l: usize) -> Element {
     // Built from the tip inwards: body j holds body j+1.
     let mut inner = site("tip", end_point(plan, End::Tip));
     for j in (1..LINKS).rev() {
+        let mut joint = Element::new("joint")
+            .attr("name", format!("unit{l}/joint{j}"))
+            .attr("type", "hinge")
+            .attr("axis", numbers(&joint_axis_vector(robot, j)));
+        if actuated {
+            joint = joint.attr("armature", SERVO_ARMATURE);
+        }
         let mut body = Element::new("body")
             .attr("name", format!("unit{l}/link{j}"))
             .attr("pos", numbers(&[robot.link_lengths[j - 1], 0.0, 0.0]))
-            .attr("gravcomp", 1)
-            .child(
-                Element::new("joint")
-                    .attr("name", format!("unit{l}/joint{j}"))
-                    .attr("type", "hinge")
-                    .attr("axis", numbers(&joint_axis_vector(robot, j))),
-            )
+            .attr("gravcomp", u8::from(!actuated))
+            .child(joint)
             .child(inertial(&link_inertial(robot, j)))
             .child(link(j));
+        if actuated && j == LINKS - 1 {
+            body.push(foot(End::Tip));
+        }
         body.push(inner);
         inner = body;
     }
     let base = &motion.base[0];
-    Element::new("body")
+    let mut body = Element::new("body")
         .attr("name", format!("unit{l}"))
-        .attr("mocap", "true")
         .attr("pos", numbers(&base.position))
-        .attr("quat", numbers(&quaternion(&base.rotation)))
-        .child(inertial(&link_inertial(robot, 0)))
+        .attr("quat", numbers(&quaternion(&base.rotation)));
+    body = match model {
+        UnitModel::Kinematic => body.attr("mocap", "true"),
+        UnitModel::Actuated => body
+            .child(Element::new("freejoint").attr("name", format!("unit{l}")))
+            .child(foot(End::Base)),
+    };
+    body.child(inertial(&link_inertial(robot, 0)))
         .child(link(0))
         .child(site("base", [0.0; 3]))
         .child(inner)
 }
 
+/// The mocap body that carries unit `l`'s base while the unit is free
+/// (actuated scenes).
+fn carrier_body(motion: &UnitMotion, l: usize) -> Element {
+    let base = &motion.base[0];
+    Element::new("body")
+        .attr("name", format!("unit{l}/carrier"))
+        .attr("mocap", "true")
+        .attr("pos", numbers(&base.position))
+        .attr("quat", numbers(&quaternion(&base.rotation)))
+}
+
+/// The servo motors of unit `l`: joint torque within ±`robot.joint_torque`.
+fn servos(plan: &Plan, l: usize) -> impl Iterator<Item = Element> + '_ {
+    let tau = plan.scenario.robot.joint_torque;
+    (1..LINKS).map(move |k| {
+        Element::new("motor")
+            .attr("name", format!("unit{l}/servo{k}"))
+            .attr("joint", format!("unit{l}/joint{k}"))
+            .attr("ctrlrange", numbers(&[-tau, tau]))
+            .attr("ctrllimited", "true")
+    })
+}
+
 /// The environment geoms, meshes and sites (see the module docs).
-fn environment(plan: &Plan, world: &World) -> (Vec<Element>, Vec<Element>) {
+fn environment(plan: &Plan, world: &World, model: UnitModel) -> (Vec<Element>, Vec<Element>) {
     let s = &plan.scenario;
     let friction = numbers(&[s.limits.friction, 0.005, 0.0001]);
     let lowest = world
@@ -326,17 +411,18 @@ fn environment(plan: &Plan, world: &World) -> (Vec<Element>, Vec<Element>) {
             _ => continue,
         };
         let tol = 1e-9 * (1.0 + floor.abs());
-        let slab: Vec<f64> = p
-            .vertices
-            .iter()
-            .filter(|v| (v[2] - floor).abs() <= tol)
-            .flat_map(|v| [v[0], v[1], floor, v[0], v[1], bottom])
-            .collect();
+        let slab = |top: f64| -> Vec<f64> {
+            p.vertices
+                .iter()
+                .filter(|v| (v[2] - floor).abs() <= tol)
+                .flat_map(|v| [v[0], v[1], top, v[0], v[1], bottom])
+                .collect()
+        };
         let name = format!("floor:{}", r.name);
         meshes.push(
             Element::new("mesh")
                 .attr("name", &name)
-                .attr("vertex", numbers(&slab)),
+                .attr("vertex", numbers(&slab(floor))),
         );
         geoms.push(
             Element::new("geom")
@@ -346,6 +432,27 @@ fn environment(plan: &Plan, world: &World) -> (Vec<Element>, Vec<Element>) {
                 .attr("friction", &friction)
                 .attr("rgba", "0.55 0.55 0.5 1"),
         );
+        if model == UnitModel::Actuated {
+            // What the feet stand on: the floor lowered by a foot's radius,
+            // so a foot touches it when its end is on the floor.
+            let name = format!("feet:{}", r.name);
+            meshes.push(
+                Element::new("mesh")
+                    .attr("name", &name)
+                    .attr("vertex", numbers(&slab(floor - FOOT_RADIUS))),
+            );
+            geoms.push(
+                Element::new("geom")
+                    .attr("name", &name)
+                    .attr("type", "mesh")
+                    .attr("mesh", &name)
+                    .attr("contype", 0)
+                    .attr("conaffinity", FOOT_BIT)
+                    .attr("friction", &friction)
+                    .attr("group", 3)
+                    .attr("rgba", "0 0 0 0"),
+            );
+        }
     }
     for a in &s.anchors {
         if a.surface == Surface::Wall {
@@ -409,10 +516,21 @@ fn box_body(plan: &Plan, i: usize) -> Element {
 }
 
 /// Keyframe `knot<t>` (see the module docs).
-fn keyframe(plan: &Plan, motions: &[UnitMotion], t: usize) -> Element {
+fn keyframe(plan: &Plan, motions: &[UnitMotion], t: usize, model: UnitModel) -> Element {
     let step = &plan.steps[t];
-    let mut qpos: Vec<f64> = motions.iter().flat_map(|m| m.angles[t]).collect();
-    let mut qvel = vec![0.0; qpos.len()];
+    let mut qpos: Vec<f64> = Vec::new();
+    for m in motions {
+        if model == UnitModel::Actuated {
+            qpos.extend(m.base[t].position);
+            qpos.extend(quaternion(&m.base[t].rotation));
+        }
+        qpos.extend(m.angles[t]);
+    }
+    let unit_dofs = match model {
+        UnitModel::Kinematic => LINKS - 1,
+        UnitModel::Actuated => LINKS - 1 + 6,
+    };
+    let mut qvel = vec![0.0; unit_dofs * motions.len()];
     for b in &step.boxes {
         qpos.extend(b.position.iter().chain(&[1.0, 0.0, 0.0, 0.0]));
         qvel.extend(b.velocity.iter().chain(&[0.0; 3]));
@@ -435,17 +553,28 @@ fn keyframe(plan: &Plan, motions: &[UnitMotion], t: usize) -> Element {
     key
 }
 
-/// The MJCF scene of a well-formed plan (`check::require_well_formed`).
-/// Errors when the embedded scenario does not validate or a unit's frames
-/// cannot be read as joint angles.
+/// The MJCF scene of a well-formed plan (`check::require_well_formed`)
+/// with kinematic units. Errors when the embedded scenario does not
+/// validate or a unit's frames cannot be read as joint angles.
 pub fn scene(plan: &Plan) -> Result<MjcfScene> {
+    scene_with(plan, UnitModel::Kinematic)
+}
+
+/// [`scene`] with actuated units (see the module docs), for executing the
+/// plan's joint trajectories.
+pub fn actuated_scene(plan: &Plan) -> Result<MjcfScene> {
+    scene_with(plan, UnitModel::Actuated)
+}
+
+/// The MJCF scene of a plan with the given unit model.
+pub fn scene_with(plan: &Plan, model: UnitModel) -> Result<MjcfScene> {
     let s = &plan.scenario;
     s.validate("plan scenario")?;
     check_robot_shape(&s.robot)?;
     let world = World::new(s);
     let motions = plan_motions(plan)?;
     let latches = latch_schedule(plan);
-    let (meshes, env) = environment(plan, &world);
+    let (meshes, env) = environment(plan, &world, model);
     let (lo, hi) = world.bounds;
     let centre = scale(add(lo, hi), 0.5);
     let top = add(centre, [0.0, 0.0, 0.5 * world.extent() + 2.0]);
@@ -459,13 +588,28 @@ pub fn scene(plan: &Plan) -> Result<MjcfScene> {
         worldbody.push(e);
     }
     for (l, m) in motions.iter().enumerate() {
-        worldbody.push(unit_body(plan, m, l));
+        worldbody.push(unit_body(plan, m, l, model));
+        if model == UnitModel::Actuated {
+            worldbody.push(carrier_body(m, l));
+        }
     }
     for i in 0..s.boxes.len() {
         worldbody.push(box_body(plan, i));
     }
     let mut equality = Element::new("equality");
     let mut custom = Element::new("custom");
+    if model == UnitModel::Actuated {
+        for l in 0..motions.len() {
+            equality.push(
+                Element::new("weld")
+                    .attr("name", drive_name(l))
+                    .attr("body1", format!("unit{l}"))
+                    .attr("body2", format!("unit{l}/carrier"))
+                    .attr("relpose", "0 0 0 1 0 0 0")
+                    .attr("active", "false"),
+            );
+        }
+    }
     for w in &latches {
         equality.push(weld(plan, &motions, w));
         let active: Vec<f64> = (0..plan.steps.len())
@@ -478,14 +622,23 @@ pub fn scene(plan: &Plan) -> Result<MjcfScene> {
                 .attr("data", numbers(&active)),
         );
     }
+    let units = match model {
+        UnitModel::Kinematic => {
+            "Units are kinematic: a mocap base and gravity-compensated hinge chains, no \
+             actuators, no collisions."
+        }
+        UnitModel::Actuated => {
+            "Units are actuated: a free base, torque-limited servo motors on every joint, \
+             feet that touch the floors, a mocap carrier welded to a free unit's base."
+        }
+    };
     let mut root = Element::new("mujoco")
         .attr("model", format!("limms {}", s.name))
-        .comment(
-            "Generated by limms export (MJCF; docs/outputs.md). Units are kinematic: a mocap \
-             base and gravity-compensated hinge chains, no actuators, no collisions. Boxes are \
-             free bodies. One keyframe per plan knot; the latch schedule is the weld \
-             equalities, switched per keyframe by the custom numeric of the same name.",
-        )
+        .comment(&format!(
+            "Generated by limms (MJCF; docs/outputs.md). {units} Boxes are free bodies. One \
+             keyframe per plan knot; the latch schedule is the weld equalities, switched per \
+             keyframe by the custom numeric of the same name."
+        ))
         .child(
             Element::new("compiler")
                 .attr("angle", "radian")
@@ -503,12 +656,20 @@ pub fn scene(plan: &Plan) -> Result<MjcfScene> {
         )
         .child(Element::new("asset").children(meshes))
         .child(worldbody);
+    if model == UnitModel::Actuated && !motions.is_empty() {
+        root = root.child(
+            Element::new("actuator").children((0..motions.len()).flat_map(|l| servos(plan, l))),
+        );
+    }
+    if !latches.is_empty() || model == UnitModel::Actuated && !motions.is_empty() {
+        root = root.child(equality);
+    }
     if !latches.is_empty() {
-        root = root.child(equality).child(custom);
+        root = root.child(custom);
     }
     root = root.child(
         Element::new("keyframe")
-            .children((0..plan.steps.len()).map(|t| keyframe(plan, &motions, t))),
+            .children((0..plan.steps.len()).map(|t| keyframe(plan, &motions, t, model))),
     );
     Ok(MjcfScene {
         xml: root.to_document(),

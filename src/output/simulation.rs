@@ -140,3 +140,135 @@ pub fn read_simulation(path: &Path) -> Result<SimulationReport> {
     })?;
     serde_json::from_str(&text).map_err(|e| Error::Plan(format!("{}: {e}", path.display())))
 }
+
+/// File name of the execution report beside its plan.
+pub const EXECUTION_FILE: &str = "execution.json";
+
+/// Largest gap between a latched end and what it is latched to, at any
+/// knot of an execution, m.
+pub const LATCH_GAP: f64 = 0.02;
+
+/// The servo law of every actuated joint: τ = kp·e + kd·ė + ki·∫e, with
+/// e = θ_ref − θ and the integral clipped to ±`integral_limit`, the torque
+/// to ±`robot.joint_torque`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ServoGains {
+    /// Proportional gain, N·m/rad.
+    pub kp: f64,
+    /// Derivative gain, N·m·s/rad.
+    pub kd: f64,
+    /// Integral gain, N·m/(rad·s).
+    pub ki: f64,
+    /// Bound of the integral ∫e, rad·s.
+    pub integral_limit: f64,
+}
+
+/// The executed clock: the plan's, or retimed to the joint speed limit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExecutedClock {
+    /// Retimed to the joint speed limit (as `limms export --rate`).
+    pub retimed: bool,
+    /// First to last knot on the executed clock, s.
+    pub duration: f64,
+    /// First to last knot on the plan's clock, s.
+    pub plan_duration: f64,
+    /// The executed time of every knot, s.
+    pub knot_times: Vec<f64>,
+}
+
+/// The gap of one latch weld at the knots it holds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LatchGaps {
+    /// The weld (`export::mjcf::LatchWeld::name`).
+    pub name: String,
+    /// Largest distance between the latched end and its target, m.
+    pub worst: f64,
+    /// The knot of `worst`.
+    pub worst_knot: usize,
+    /// The gap at every knot the weld is active, m.
+    pub gaps: Vec<KnotGap>,
+}
+
+/// A latch gap at one knot.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct KnotGap {
+    /// Knot t.
+    pub knot: usize,
+    /// Distance between the end's latch point and its target, m.
+    pub gap: f64,
+}
+
+/// What one servo did.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointExecution {
+    /// Joint k, 1…6.
+    pub joint: usize,
+    /// Largest |τ| applied, N·m.
+    pub max_torque: f64,
+    /// Time the command was at the torque limit, s.
+    pub saturated: f64,
+    /// Longest stretch at the torque limit, s.
+    pub longest_saturation: f64,
+    /// Start of that stretch (executed clock), s.
+    pub longest_from: f64,
+    /// Largest |θ_ref − θ|, rad.
+    pub max_error: f64,
+}
+
+/// What one unit's servos did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UnitExecution {
+    /// `unit<l>`.
+    pub name: String,
+    /// The largest |θ_ref − θ| over its joints at every knot, rad.
+    pub knot_errors: Vec<f64>,
+    /// One per joint.
+    pub joints: Vec<JointExecution>,
+}
+
+/// `execution.json`: a plan executed by actuated units (`limms simulate
+/// --execute`, [`crate::simulate::execute`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExecutionReport {
+    /// The engine and contact model.
+    pub engine: Engine,
+    /// Seconds simulated after the last knot.
+    pub settle: f64,
+    /// The executed clock.
+    pub clock: ExecutedClock,
+    /// The servo law.
+    pub gains: ServoGains,
+    /// The box thresholds of the verdict (as `limms simulate`'s).
+    pub thresholds: Thresholds,
+    /// Largest latch gap allowed, m ([`LATCH_GAP`]).
+    pub latch_gap: f64,
+    /// Longest time a servo may stay at its torque limit, s: the shortest
+    /// step of the executed clock.
+    pub saturation_allowed: f64,
+    /// Every box, latch and servo passes.
+    pub passed: bool,
+    /// Why the execution fails (empty when it passes).
+    pub failures: Vec<String>,
+    /// One per box, in scenario order.
+    pub boxes: Vec<BoxVerdict>,
+    /// One per latch weld, in the schedule's order.
+    pub latches: Vec<LatchGaps>,
+    /// One per unit.
+    pub units: Vec<UnitExecution>,
+    /// When MuJoCo found the motion unstable (a huge acceleration, after
+    /// which it resets the state), s on the executed clock.
+    pub unstable_at: Option<f64>,
+}
+
+/// Writes an execution report as pretty JSON, atomically.
+pub fn write_execution(path: &Path, report: &ExecutionReport) -> Result<()> {
+    let text = serde_json::to_string_pretty(report).map_err(|e| Error::Plan(e.to_string()))?;
+    super::write_atomic(path, text.as_bytes())
+}

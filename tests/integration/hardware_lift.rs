@@ -133,15 +133,24 @@ fn the_unit_mounts_by_its_base_then_latches_the_wall_and_lifts_the_box() {
     assert!(std::path::Path::new(&traj.join("unit0.csv")).exists());
 }
 
-/// `--joint-speed enforce`: polish holds every joint's turn per step to
-/// ω·Δt/1.5, so the plan runs at the motors' 2 rad/s on its own clock: the
-/// export's curve through the knots needs no retiming. The plan still
-/// passes the checker and physics, and still lifts the box into its goal.
+/// `--joint-speed enforce --joint-torque enforce`: polish holds every
+/// joint's turn per step to ω·Δt/1.5 and every NLP its static torque to
+/// 31 N·m, so the plan runs at the motors' 2 rad/s on its own clock (the
+/// export's curve through the knots needs no retiming) within their
+/// torque. The plan still passes the checker and physics, and still lifts
+/// the box into its goal.
 #[test]
 fn with_the_joint_speed_enforced_the_plan_needs_no_retiming() {
     let dir = temp_dir("hardware-lift-joint-speed");
     let out = dir.to_str().unwrap();
-    let args = ["plan", "hardware-lift", "--joint-speed", "enforce"];
+    let args = [
+        "plan",
+        "hardware-lift",
+        "--joint-speed",
+        "enforce",
+        "--joint-torque",
+        "enforce",
+    ];
     let (code, stdout, stderr) = limms(&[&args[..], &["--out", out, "--quiet"]].concat());
     assert_eq!(code, 0, "{stdout}{stderr}");
     let plan_path = dir.join("plan.json");
@@ -159,7 +168,9 @@ fn with_the_joint_speed_enforced_the_plan_needs_no_retiming() {
     let limit = s.robot.joint_speed;
     for j in &ex.joints {
         assert!(j.max_speed <= limit / 1.5 + 1e-6, "{j:?}");
+        assert!(j.max_torque <= s.robot.joint_torque + 1e-6, "{j:?}");
     }
+    assert!(p.polish.joint_torque_enforced);
     // The curve at 50 Hz on the plan's own clock: within ω everywhere.
     let traj = dir.join("traj");
     let (code, stdout, stderr) = limms(&[

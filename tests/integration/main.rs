@@ -10,6 +10,7 @@ mod bench;
 mod check;
 mod contact_path;
 mod determinism;
+mod execute;
 mod export;
 mod gait;
 mod hardware_lift;

@@ -21,6 +21,9 @@
 //! it ends at rest (slower than 0.05 m/s) with every corner inside its goal
 //! region to 1 cm; for goal mode `any`, it ends within 2 cm of the last
 //! knot's planned centre. The plan passes when every box does.
+//!
+//! [`execute`] is the stricter judge: the units themselves, actuated,
+//! execute the plan and move the boxes.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -34,10 +37,12 @@ use crate::output::simulation::{BoxVerdict, Engine, SimSample, SimulationReport,
 use crate::scenario::GoalMode;
 use crate::{Error, Result};
 
+pub mod execute;
+
 /// The replay script, embedded.
-pub const SCRIPT: &str = include_str!("../assets/mujoco/simulate.py");
+pub const SCRIPT: &str = include_str!("../../assets/mujoco/simulate.py");
 /// The pinned Python requirements of the script (and of the tests).
-pub const REQUIREMENTS: &str = include_str!("../assets/mujoco/requirements.txt");
+pub const REQUIREMENTS: &str = include_str!("../../assets/mujoco/requirements.txt");
 /// The pinned `mujoco` requirement, e.g. `mujoco==3.3.7` (the one line
 /// of [`REQUIREMENTS`]).
 pub fn requirement() -> &'static str {
@@ -102,12 +107,7 @@ impl SimulateSettings {
 /// The script's report (measurements only).
 #[derive(Deserialize)]
 struct Measured {
-    mujoco_version: String,
-    timestep: f64,
-    solref: Vec<f64>,
-    solimp: Vec<f64>,
-    cone: String,
-    multiccd: bool,
+    engine: Engine,
     boxes: Vec<MeasuredBox>,
 }
 
@@ -239,10 +239,30 @@ pub fn simulate(plan: &Plan, settings: &SimulateSettings) -> Result<SimulationRe
     let plan_path = dir.write("plan.json", &to_json(plan)?)?;
     let loads_path = dir.write("loads.json", &to_json(&loads(plan, settings.settle))?)?;
     let script = dir.write("simulate.py", SCRIPT)?;
+    let (measured, stderr): (Measured, String) = run_script(
+        settings,
+        &dir,
+        &script,
+        &[&scene_path, &plan_path, &loads_path],
+    )?;
+    judge(plan, measured, settings.settle).map_err(|status| Error::Physics { status, stderr })
+}
+
+/// Runs `script` in `dir` with its inputs and `--report DIR/report.json`,
+/// and reads the report: (the report, the script's stderr). Errors with
+/// [`Error::PhysicsUnavailable`] when the interpreter cannot start,
+/// [`Error::Physics`] (with the stderr) when the script fails or its report
+/// is missing or unreadable.
+fn run_script<T: serde::de::DeserializeOwned>(
+    settings: &SimulateSettings,
+    dir: &TempDir,
+    script: &Path,
+    inputs: &[&Path],
+) -> Result<(T, String)> {
     let report_path = dir.0.join("report.json");
     let out = Command::new(&settings.python)
-        .arg(&script)
-        .args([&scene_path, &plan_path, &loads_path])
+        .arg(script)
+        .args(inputs)
         .arg("--report")
         .arg(&report_path)
         .output()
@@ -258,11 +278,11 @@ pub fn simulate(plan: &Plan, settings: &SimulateSettings) -> Result<SimulationRe
         status: format!("no report ({e})"),
         stderr: stderr.clone(),
     })?;
-    let measured: Measured = serde_json::from_str(&text).map_err(|e| Error::Physics {
+    let report = serde_json::from_str(&text).map_err(|e| Error::Physics {
         status: format!("unreadable report ({e})"),
         stderr: stderr.clone(),
     })?;
-    judge(plan, measured, settings.settle).map_err(|status| Error::Physics { status, stderr })
+    Ok((report, stderr))
 }
 
 /// A value as JSON text for the script.
@@ -294,102 +314,102 @@ fn judge(
             s.boxes.len()
         ));
     }
-    let th = THRESHOLDS;
     let mut boxes = Vec::with_capacity(s.boxes.len());
-    for (i, (m, spec)) in measured.boxes.into_iter().zip(&s.boxes).enumerate() {
-        if m.samples.len() != plan.steps.len() {
-            return Err(format!(
-                "box {}: {} samples for {} knots",
-                m.name,
-                m.samples.len(),
-                plan.steps.len()
-            ));
-        }
-        let planned = |t: usize| plan.steps[t].boxes[i].position;
-        let (mut worst, mut worst_knot) = (0.0_f64, 0);
-        for (t, smp) in m.samples.iter().enumerate() {
-            let e = dist(smp.position, planned(t));
-            if e > worst || e.is_nan() {
-                (worst, worst_knot) = (e, t);
-            }
-        }
-        let last = plan.steps.len() - 1;
-        let end_deviation = dist(m.end.position, planned(last));
-        let final_speed = norm(m.end.velocity);
-        let max_tilt = m
-            .samples
-            .iter()
-            .chain([&m.end])
-            .map(|x| x.tilt)
-            .fold(0.0, f64::max);
-        let goal_excess = Polytope::from_shape(&spec.goal.shape).map_or(f64::INFINITY, |p| {
-            corner_offsets(spec.size)
-                .iter()
-                .map(|c| p.violation(add(m.end.position, *c)))
-                .fold(f64::NEG_INFINITY, f64::max)
-        });
-        let inside_goal = goal_excess <= th.goal_slack;
-        let mut failures = Vec::new();
-        if !within(worst, th.deviation) {
-            failures.push(format!(
-                "{worst:.4} m from the plan at knot {worst_knot} (> {} m)",
-                th.deviation
-            ));
-        }
-        match spec.goal.mode {
-            GoalMode::Stable => {
-                if !below(final_speed, th.rest_speed) {
-                    failures.push(format!(
-                        "not at rest at the end: {final_speed:.3} m/s (≥ {} m/s)",
-                        th.rest_speed
-                    ));
-                }
-                if !inside_goal {
-                    failures.push(format!(
-                        "ends {goal_excess:.4} m outside its goal (> {} m)",
-                        th.goal_slack
-                    ));
-                }
-            }
-            GoalMode::Any => {
-                if !within(end_deviation, th.deviation) {
-                    failures.push(format!(
-                        "ends {end_deviation:.4} m from the last knot's centre (> {} m)",
-                        th.deviation
-                    ));
-                }
-            }
-        }
-        boxes.push(BoxVerdict {
-            name: m.name,
-            goal_mode: spec.goal.mode,
-            worst_deviation: worst,
-            worst_knot,
-            end_deviation,
-            final_position: m.end.position,
-            final_speed,
-            max_tilt,
-            goal_excess,
-            inside_goal,
-            passed: failures.is_empty(),
-            failures,
-            samples: m.samples,
-            end: m.end,
-        });
+    for (i, m) in measured.boxes.into_iter().enumerate() {
+        boxes.push(box_verdict(plan, i, m)?);
     }
     Ok(SimulationReport {
-        engine: Engine {
-            mujoco_version: measured.mujoco_version,
-            timestep: measured.timestep,
-            solref: measured.solref,
-            solimp: measured.solimp,
-            cone: measured.cone,
-            multiccd: measured.multiccd,
-        },
+        engine: measured.engine,
         settle,
-        thresholds: th,
+        thresholds: THRESHOLDS,
         passed: boxes.iter().all(|b| b.passed),
         boxes,
+    })
+}
+
+/// The verdict on box `i` from its measured states at the knots and at the
+/// end (see the module docs); `Err` when the samples do not match the knots.
+fn box_verdict(plan: &Plan, i: usize, m: MeasuredBox) -> std::result::Result<BoxVerdict, String> {
+    let spec = &plan.scenario.boxes[i];
+    let th = THRESHOLDS;
+    if m.samples.len() != plan.steps.len() {
+        return Err(format!(
+            "box {}: {} samples for {} knots",
+            m.name,
+            m.samples.len(),
+            plan.steps.len()
+        ));
+    }
+    let planned = |t: usize| plan.steps[t].boxes[i].position;
+    let (mut worst, mut worst_knot) = (0.0_f64, 0);
+    for (t, smp) in m.samples.iter().enumerate() {
+        let e = dist(smp.position, planned(t));
+        if e > worst || e.is_nan() {
+            (worst, worst_knot) = (e, t);
+        }
+    }
+    let last = plan.steps.len() - 1;
+    let end_deviation = dist(m.end.position, planned(last));
+    let final_speed = norm(m.end.velocity);
+    let max_tilt = m
+        .samples
+        .iter()
+        .chain([&m.end])
+        .map(|x| x.tilt)
+        .fold(0.0, f64::max);
+    let goal_excess = Polytope::from_shape(&spec.goal.shape).map_or(f64::INFINITY, |p| {
+        corner_offsets(spec.size)
+            .iter()
+            .map(|c| p.violation(add(m.end.position, *c)))
+            .fold(f64::NEG_INFINITY, f64::max)
+    });
+    let inside_goal = goal_excess <= th.goal_slack;
+    let mut failures = Vec::new();
+    if !within(worst, th.deviation) {
+        failures.push(format!(
+            "{worst:.4} m from the plan at knot {worst_knot} (> {} m)",
+            th.deviation
+        ));
+    }
+    match spec.goal.mode {
+        GoalMode::Stable => {
+            if !below(final_speed, th.rest_speed) {
+                failures.push(format!(
+                    "not at rest at the end: {final_speed:.3} m/s (≥ {} m/s)",
+                    th.rest_speed
+                ));
+            }
+            if !inside_goal {
+                failures.push(format!(
+                    "ends {goal_excess:.4} m outside its goal (> {} m)",
+                    th.goal_slack
+                ));
+            }
+        }
+        GoalMode::Any => {
+            if !within(end_deviation, th.deviation) {
+                failures.push(format!(
+                    "ends {end_deviation:.4} m from the last knot's centre (> {} m)",
+                    th.deviation
+                ));
+            }
+        }
+    }
+    Ok(BoxVerdict {
+        name: m.name,
+        goal_mode: spec.goal.mode,
+        worst_deviation: worst,
+        worst_knot,
+        end_deviation,
+        final_position: m.end.position,
+        final_speed,
+        max_tilt,
+        goal_excess,
+        inside_goal,
+        passed: failures.is_empty(),
+        failures,
+        samples: m.samples,
+        end: m.end,
     })
 }
 
