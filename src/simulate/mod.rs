@@ -260,7 +260,10 @@ fn run_script<T: serde::de::DeserializeOwned>(
     inputs: &[&Path],
 ) -> Result<(T, String)> {
     let report_path = dir.0.join("report.json");
+    // In the temporary directory: MuJoCo writes MUJOCO_LOG.TXT into the
+    // working directory when a simulation turns unstable.
     let out = Command::new(&settings.python)
+        .current_dir(&dir.0)
         .arg(script)
         .args(inputs)
         .arg("--report")

@@ -131,3 +131,50 @@ fn execute_without_mujoco_is_a_clear_error_and_writes_nothing() {
     assert!(err.contains("/nonexistent/python3"), "{err}");
     assert!(!dir.join("execution.json").exists());
 }
+
+/// A plan whose unit lets go of everything at its last knot (two-boxes'
+/// arm: from the wall anchor to free on the floor in one step, through the
+/// air): the execution says the motion turned unstable, and MuJoCo's log
+/// stays out of the working directory.
+#[test]
+fn an_unsupported_step_is_reported_unstable() {
+    let dir = temp_dir("execute-unstable");
+    let path = dir.join("plan.json");
+    std::fs::copy(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/two-boxes.plan.json"),
+        &path,
+    )
+    .unwrap();
+    let work = temp_dir("execute-unstable-cwd");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_limms"))
+        .current_dir(&work)
+        .args(["simulate", path.to_str().unwrap(), "--execute", "--python"])
+        .arg(python())
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    let r = read(&dir.join("execution.json"));
+    let last = *r.clock.knot_times.last().unwrap();
+    // Up to the last knot the arm moves both boxes as planned …
+    for b in &r.boxes {
+        assert!(b.worst_deviation < 0.01, "{b:?}");
+    }
+    assert!(
+        r.units[0].knot_errors.iter().all(|&e| e < 0.05),
+        "{:?}",
+        r.units[0].knot_errors
+    );
+    // … then the unit falls from the wall and the simulation blows up.
+    let at = r.unstable_at.expect("unstable");
+    assert!(at >= last - 1e-6, "{at} < {last}");
+    assert!(
+        r.failures.iter().any(|f| f.contains("unstable")),
+        "{:?}",
+        r.failures
+    );
+    assert!(
+        std::fs::read_dir(&work).unwrap().next().is_none(),
+        "the working directory got a file"
+    );
+}
