@@ -12,7 +12,10 @@
 //! horizon from two knots before it (at most 24 unit-knots, a box moving
 //! in them) is solved as one NLP with the couplings (box dynamics, speed
 //! limits), box and forces free, the knots before held at their polished
-//! states. The result is checked against one reference model over the whole
+//! states. With the joint speeds held, a knot that neither passes may be
+//! swept back: solved without the limit to the knot
+//! before, then the knots before it re-solved towards it. The result is
+//! checked against one reference model over the whole
 //! horizon that holds the constraints of both sides; its violation is
 //! reported before (at the ADMM iterate) and after.
 
@@ -526,17 +529,14 @@ pub fn polish(
             // one (hardware-lift's knot 5 with the joint torques held too,
             // where the tip reaches the wall from a mounted pose that ADMM
             // left far from it).
-            if let Some(swept) = sweep_back(&horizon, backend, settings, t, &g, &states) {
-                iterations += swept.iterations;
-                time_limits += swept.time_limits;
-                if swept.worst <= TOLERANCE {
-                    let from = t - (swept.states.len() - 1);
-                    states.truncate(from);
-                    let mut new = swept.states;
-                    st = new.pop().expect("the sweep ends at knot t");
-                    states.extend(new);
-                    (worst, st_status) = (swept.worst, NlpStatus::Optimal);
-                }
+            let swept = sweep_back(&horizon, backend, settings, t, &g, &states);
+            iterations += swept.iterations;
+            time_limits += swept.time_limits;
+            if let Some(mut joined) = swept.joined {
+                st = joined.pop().expect("the sweep ends at knot t");
+                states.truncate(t - joined.len());
+                states.extend(joined);
+                (worst, st_status) = (swept.worst, NlpStatus::Optimal);
             }
         }
         if worst > TOLERANCE && failed_knot.is_none() {
@@ -696,9 +696,12 @@ fn solve_knot(
 /// Knots before a failed one that [`sweep_back`] may re-solve.
 const SWEEP_BACK: usize = 4;
 
-/// What [`sweep_back`] solved: knots `t − states.len() + 1 ..= t`.
+/// What [`sweep_back`] did.
 struct Swept {
-    states: Vec<KnotState>,
+    /// The re-solved knots `t − len + 1 ..= t`, when the sweep joined the
+    /// polished ones.
+    joined: Option<Vec<KnotState>>,
+    /// The largest violation of the joined knots.
     worst: f64,
     iterations: usize,
     time_limits: usize,
@@ -707,8 +710,8 @@ struct Swept {
 /// Knot t solved without the speed limits to the knot before, then the
 /// knots before it re-solved backwards, each within the limits of the knot
 /// after it, until one also meets those of its own polished predecessor
-/// (at most [`SWEEP_BACK`] knots, never knot 0). `None` when knot t fails
-/// on its own or no knot of the sweep joins the polished ones.
+/// (at most [`SWEEP_BACK`] knots, never knot 0). Nothing is joined when
+/// knot t fails on its own or no knot of the sweep joins the polished ones.
 fn sweep_back(
     h: &Horizon,
     backend: &dyn NlpBackend,
@@ -716,22 +719,23 @@ fn sweep_back(
     t: usize,
     g: &KnotState,
     done: &[KnotState],
-) -> Option<Swept> {
+) -> Swept {
     let (admm, dt) = (h.admm, h.s.step_durations());
     let cold = |st: &KnotState| Attempt::cold(st.clone(), st.clone());
     let own = solve_knot(h, backend, settings, t, g, vec![cold(g)], None, None);
     let mut out = Swept {
+        joined: None,
         worst: own.worst,
         iterations: own.iterations,
         time_limits: own.time_limits,
-        states: vec![own.state],
     };
     if own.worst > TOLERANCE {
-        return None;
+        return out;
     }
+    let mut states = vec![own.state];
     for j in (t.saturating_sub(SWEEP_BACK).max(1)..t).rev() {
         let next = Neighbour {
-            state: out.states.last().expect("knot t is solved"),
+            state: states.last().expect("knot t is solved"),
             modes: &admm.modes[j + 1],
             dt: dt[j],
         };
@@ -740,42 +744,36 @@ fn sweep_back(
             modes: &admm.modes[j - 1],
             dt: dt[j - 1],
         };
-        let joined = solve_knot(
+        let start = || vec![cold(&done[j])];
+        let both = solve_knot(
             h,
             backend,
             settings,
             j,
             &done[j],
-            vec![cold(&done[j])],
+            start(),
             Some(prev),
             Some(next),
         );
-        out.iterations += joined.iterations;
-        out.time_limits += joined.time_limits;
-        if joined.worst <= TOLERANCE {
-            out.states.push(joined.state);
-            out.states.reverse();
-            out.worst = joined.worst;
-            return Some(out);
+        out.iterations += both.iterations;
+        out.time_limits += both.time_limits;
+        if both.worst <= TOLERANCE {
+            states.push(both.state);
+            states.reverse();
+            out.worst = out.worst.max(both.worst);
+            out.joined = Some(states);
+            return out;
         }
-        let alone = solve_knot(
-            h,
-            backend,
-            settings,
-            j,
-            &done[j],
-            vec![cold(&done[j])],
-            None,
-            Some(next),
-        );
+        let alone = solve_knot(h, backend, settings, j, &done[j], start(), None, Some(next));
         out.iterations += alone.iterations;
         out.time_limits += alone.time_limits;
         if alone.worst > TOLERANCE {
-            return None;
+            return out;
         }
-        out.states.push(alone.state);
+        out.worst = out.worst.max(alone.worst);
+        states.push(alone.state);
     }
-    None
+    out
 }
 
 /// Knots before a failed one that the coupled tail also re-solves, so that
