@@ -66,7 +66,6 @@ written, 1 on a bad input (message on stderr).
 
 import argparse
 import json
-import math
 import sys
 
 import mujoco

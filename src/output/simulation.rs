@@ -250,7 +250,7 @@ pub struct ExecutionReport {
     /// Largest latch gap allowed, m ([`LATCH_GAP`]).
     pub latch_gap: f64,
     /// Longest time a servo may stay at its torque limit, s: the shortest
-    /// step of the executed clock.
+    /// step of the executed clock (or the settle time, if shorter).
     pub saturation_allowed: f64,
     /// Every box, latch and servo passes.
     pub passed: bool,

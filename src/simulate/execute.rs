@@ -1,5 +1,5 @@
 //! A plan executed by actuated units (`limms simulate PLAN --execute`;
-//! README "Physics replay").
+//! README "Executed by the robots").
 //!
 //! **What runs.** [`execute`] writes the plan's actuated MJCF scene
 //! ([`crate::export::mjcf::actuated_scene`]), the execution input and the
@@ -19,7 +19,7 @@
 //! the plan at every knot, at rest in its goal at the end); every latch
 //! within [`LATCH_GAP`] of its target at every knot it holds; no servo at
 //! its torque limit for longer than the shortest step of the executed
-//! clock.
+//! clock; and a motion MuJoCo never found unstable.
 
 use serde::{Deserialize, Serialize};
 
@@ -227,10 +227,8 @@ fn judge(
         return Err("a unit's report does not have six joints".into());
     }
     let knots = &trajectory.knot_times;
-    let allowed = knots
-        .windows(2)
-        .map(|w| w[1] - w[0])
-        .fold(f64::INFINITY, f64::min);
+    // The shortest executed step (a plan of one knot: its settle time).
+    let allowed = knots.windows(2).map(|w| w[1] - w[0]).fold(settle, f64::min);
     let mut failures = Vec::new();
     if let Some(at) = measured.unstable_at {
         failures.push(format!(
