@@ -1222,6 +1222,19 @@ fn run_export(
     }
 }
 
+/// One box of a physics report: its worst deviation and its end state.
+fn box_line(b: &limms::output::simulation::BoxVerdict) -> String {
+    let [x, y, z] = b.final_position;
+    format!(
+        "box {}: worst deviation {:.4} m (knot {}), final speed {:.3} m/s, final position ({x:.3}, {y:.3}, {z:.3}), inside goal {}",
+        b.name,
+        b.worst_deviation,
+        b.worst_knot,
+        b.final_speed,
+        if b.inside_goal { "yes" } else { "no" },
+    )
+}
+
 /// `limms simulate --execute`: prints the executed clock, every box, the
 /// worst latch gap and every servo that reached its limit.
 fn run_execute(
@@ -1250,15 +1263,7 @@ fn run_execute(
         report.settle
     );
     for b in &report.boxes {
-        let [x, y, z] = b.final_position;
-        println!(
-            "box {}: worst deviation {:.4} m (knot {}), final speed {:.3} m/s, final position ({x:.3}, {y:.3}, {z:.3}), inside goal {}",
-            b.name,
-            b.worst_deviation,
-            b.worst_knot,
-            b.final_speed,
-            if b.inside_goal { "yes" } else { "no" },
-        );
+        println!("{}", box_line(b));
     }
     if let Some(w) = report
         .latches
@@ -1348,14 +1353,9 @@ fn run_simulate(
         report.engine.mujoco_version, report.engine.timestep, report.settle
     );
     for b in &report.boxes {
-        let [x, y, z] = b.final_position;
         println!(
-            "box {}: worst deviation {:.4} m (knot {}), final speed {:.3} m/s, final position ({x:.3}, {y:.3}, {z:.3}), inside goal {}, {}",
-            b.name,
-            b.worst_deviation,
-            b.worst_knot,
-            b.final_speed,
-            if b.inside_goal { "yes" } else { "no" },
+            "{}, {}",
+            box_line(b),
             if b.passed { "PASS" } else { "FAIL" }
         );
         for f in &b.failures {

@@ -194,7 +194,7 @@ pub fn latch_schedule(plan: &Plan) -> Vec<LatchWeld> {
 }
 
 /// Name of the weld that carries unit `l`'s base on its carrier.
-pub fn drive_name(l: usize) -> String {
+fn drive_name(l: usize) -> String {
     format!("drive:unit{l}")
 }
 
@@ -265,6 +265,12 @@ fn inertial(i: &Inertial) -> Element {
         .attr("diaginertia", numbers(&i.diagonal))
 }
 
+/// The `friction` of every colliding geom: μ = `limits.friction`
+/// (sliding), then MuJoCo's torsional and rolling defaults.
+fn friction(plan: &Plan) -> String {
+    numbers(&[plan.scenario.limits.friction, 0.005, 0.0001])
+}
+
 /// A geom that does not collide.
 fn ghost(e: Element) -> Element {
     e.attr("contype", 0).attr("conaffinity", 0)
@@ -292,10 +298,7 @@ fn unit_body(plan: &Plan, motion: &UnitMotion, l: usize, model: UnitModel) -> El
             .attr("pos", numbers(&end_point(plan, end)))
             .attr("contype", FOOT_BIT)
             .attr("conaffinity", 0)
-            .attr(
-                "friction",
-                numbers(&[plan.scenario.limits.friction, 0.005, 0.0001]),
-            )
+            .attr("friction", friction(plan))
             .attr("rgba", unit_rgba(l))
     };
     let link = |j: usize| {
@@ -383,7 +386,7 @@ fn servos(plan: &Plan, l: usize) -> impl Iterator<Item = Element> + '_ {
 /// The environment geoms, meshes and sites (see the module docs).
 fn environment(plan: &Plan, world: &World, model: UnitModel) -> (Vec<Element>, Vec<Element>) {
     let s = &plan.scenario;
-    let friction = numbers(&[s.limits.friction, 0.005, 0.0001]);
+    let friction = friction(plan);
     let lowest = world
         .floors
         .iter()
@@ -497,10 +500,7 @@ fn box_body(plan: &Plan, i: usize) -> Element {
                 .attr("name", &name)
                 .attr("type", "box")
                 .attr("size", numbers(&b.size.map(|x| x / 2.0)))
-                .attr(
-                    "friction",
-                    numbers(&[plan.scenario.limits.friction, 0.005, 0.0001]),
-                )
+                .attr("friction", friction(plan))
                 .attr("rgba", "0.8 0.65 0.35 1"),
         );
     for (face, n) in FACE_NORMALS.iter().enumerate() {
@@ -567,7 +567,7 @@ pub fn actuated_scene(plan: &Plan) -> Result<MjcfScene> {
 }
 
 /// The MJCF scene of a plan with the given unit model.
-pub fn scene_with(plan: &Plan, model: UnitModel) -> Result<MjcfScene> {
+fn scene_with(plan: &Plan, model: UnitModel) -> Result<MjcfScene> {
     let s = &plan.scenario;
     s.validate("plan scenario")?;
     check_robot_shape(&s.robot)?;

@@ -28,7 +28,7 @@ use crate::export::mjcf::{actuated_scene, end_site, latch_schedule, target_site,
 use crate::formulation::UnitMode;
 use crate::model::End;
 use crate::motion::{Timing, Trajectory};
-use crate::output::plan::Plan;
+use crate::output::plan::{Plan, UnitState};
 use crate::output::simulation::{
     Engine, ExecutedClock, ExecutionReport, KnotGap, LatchGaps, ServoGains, UnitExecution,
     LATCH_GAP, THRESHOLDS,
@@ -104,15 +104,25 @@ fn weld_input(plan: &Plan, knots: &[f64], w: &LatchWeld) -> WeldInput {
     }
 }
 
-/// The intervals over which unit `l`'s base rides its carrier: every step
-/// that starts with the unit free (to the end when it is free at the last
-/// knot).
-fn drive_intervals(plan: &Plan, knots: &[f64], l: usize) -> Vec<[f64; 2]> {
+/// The steps that start at a knot where `unit` holds for unit `l`, as
+/// intervals of the executed clock (a knot that is the last: to the end).
+fn steps_where(
+    plan: &Plan,
+    knots: &[f64],
+    l: usize,
+    unit: impl Fn(&UnitState) -> bool,
+) -> Vec<[f64; 2]> {
     let last = knots.len() - 1;
     (0..knots.len())
-        .filter(|&t| plan.steps[t].units[l].mode == UnitMode::Free)
+        .filter(|&t| unit(&plan.steps[t].units[l]))
         .map(|t| [knots[t], knots[(t + 1).min(last)]])
         .collect()
+}
+
+/// The intervals over which unit `l`'s base rides its carrier: every step
+/// that starts with the unit free.
+fn drive_intervals(plan: &Plan, knots: &[f64], l: usize) -> Vec<[f64; 2]> {
+    steps_where(plan, knots, l, |u| u.mode == UnitMode::Free)
 }
 
 /// The intervals over which `end` of unit `l` is a leg's foot: every step
@@ -120,14 +130,9 @@ fn drive_intervals(plan: &Plan, knots: &[f64], l: usize) -> Vec<[f64; 2]> {
 /// other times the foot does not touch the floor: the unit hangs from its
 /// latches or its carrier, as the planner's static torques assume.
 fn grip_intervals(plan: &Plan, knots: &[f64], l: usize, end: End) -> Vec<[f64; 2]> {
-    let last = knots.len() - 1;
-    (0..knots.len())
-        .filter(|&t| {
-            let u = &plan.steps[t].units[l];
-            matches!(u.mode, UnitMode::Leg | UnitMode::AddLeg) && u.connection(end).is_none()
-        })
-        .map(|t| [knots[t], knots[(t + 1).min(last)]])
-        .collect()
+    steps_where(plan, knots, l, |u| {
+        matches!(u.mode, UnitMode::Leg | UnitMode::AddLeg) && u.connection(end).is_none()
+    })
 }
 
 fn unit_input(plan: &Plan, trajectory: &Trajectory, l: usize) -> UnitInput {
