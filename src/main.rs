@@ -894,7 +894,7 @@ fn print_summary(p: &Plan) {
             e.joints.iter().map(f).fold(0.0, f64::max)
         };
         println!(
-            "  executability        joint speed max {:.3} rad/s (limit {}), joint torque max {:.3} N·m (limit {}): {} ({}; reported, not counted)",
+            "  executability        joint speed max {:.3} rad/s (limit {}), joint torque max {:.3} N·m (limit {}): {} ({}; {})",
             max(|j| j.max_speed),
             e.joint_speed_limit,
             max(|j| j.max_torque),
@@ -915,7 +915,8 @@ fn print_summary(p: &Plan) {
                 (true, false) => "joint speed enforced in polish, torque not",
                 (false, true) => "torque enforced in every NLP, joint speed not",
                 (false, false) => "not enforced",
-            }
+            },
+            counted_note(e)
         );
     }
 }
@@ -999,10 +1000,23 @@ fn print_family(f: &limms::output::plan::FamilyCheck, bad: &str, what: &str) {
     );
 }
 
+/// Which executability families count in the verdict, for the CLI.
+fn counted_note(e: &limms::output::plan::ExecutabilityReport) -> String {
+    if e.counted.is_empty() {
+        "reported, not counted in the verdict".into()
+    } else {
+        format!(
+            "{} counted in the verdict, as the plan was made to hold them; the rest reported",
+            e.counted.join(" and ")
+        )
+    }
+}
+
 fn print_executability(e: &limms::output::plan::ExecutabilityReport) {
-    println!("executability (reported, not counted in the verdict):");
+    println!("executability ({}):", counted_note(e));
     for f in &e.families {
-        print_family(f, "OVER", "excess");
+        let counted = e.counted.contains(&f.family);
+        print_family(f, if counted { "FAIL" } else { "OVER" }, "excess");
     }
     for j in &e.joints {
         let at = |k: Option<usize>| k.map_or("-".to_string(), |k| k.to_string());

@@ -2,7 +2,9 @@
 //! torques against the robot's limits (`src/motion/limits.rs` has the
 //! equations), reported per unit and joint, and the stray of latched ends
 //! from their box faces between knots (`contact_stray`,
-//! [`super::contact_path`]); not counted in `passed`.
+//! [`super::contact_path`]). `joint_speed` and `joint_torque` count in
+//! `passed` when the plan says it was made to hold them
+//! ([`crate::output::plan::PolishSection`]); `contact_stray` never does.
 
 use super::v3::g;
 use super::Acc;
@@ -96,8 +98,17 @@ pub fn executability(plan: &Plan, tolerance: f64) -> Option<ExecutabilityReport>
         torque.finish(tolerance),
         super::contact_path::contact_stray(plan, tolerance),
     ];
+    let counted = [
+        ("joint_speed", plan.polish.joint_speed_enforced),
+        ("joint_torque", plan.polish.joint_torque_enforced),
+    ]
+    .into_iter()
+    .filter(|&(_, held)| held)
+    .map(|(name, _)| name.to_string())
+    .collect();
     Some(ExecutabilityReport {
         within_limits: families.iter().all(|f| f.passed),
+        counted,
         joint_speed_limit: w_lim,
         joint_torque_limit: t_lim,
         angle_residual: motions.iter().map(|m| m.residual).fold(0.0, f64::max),

@@ -10,8 +10,10 @@
 //!
 //! A separate `executability` section (`joint_speed`, `joint_torque`,
 //! `contact_stray`) reports the joint-level limits per unit and joint and
-//! the stray of latched ends from their box faces between knots; it does
-//! not count towards `passed` (see README, "Executable motions").
+//! the stray of latched ends from their box faces between knots. Of it,
+//! `joint_speed` and `joint_torque` count towards `passed` when the plan
+//! was made to hold them (`--joint-speed enforce`, `--joint-torque
+//! enforce`); the rest is reported only (see README, "Executable motions").
 //!
 //! [`gait`] checks a refined gait (`gait.json`) against its plan.
 //!
@@ -96,13 +98,18 @@ pub fn check_plan(plan: &Plan, tolerance: f64) -> CheckReport {
     }));
     families.push(run("goal", false, &geometry::goal));
     families.push(run("rest", false, &physics::rest));
-    let max_violation = families.iter().map(|f| f.max_violation).fold(0.0, f64::max);
     // A bug in the executability report must not take the caller down either.
     let executability = std::panic::catch_unwind(|| executability(plan, tolerance))
         .ok()
         .flatten();
+    let counted: Vec<&FamilyCheck> = executability
+        .iter()
+        .flat_map(|e| e.families.iter().filter(|f| e.counted.contains(&f.family)))
+        .collect();
+    let verdict = || families.iter().chain(counted.iter().copied());
+    let max_violation = verdict().map(|f| f.max_violation).fold(0.0, f64::max);
     CheckReport {
-        passed: families.iter().all(|f| f.passed),
+        passed: verdict().all(|f| f.passed),
         max_violation,
         tolerance,
         families,

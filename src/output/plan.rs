@@ -372,16 +372,18 @@ pub struct CheckReport {
     pub tolerance: f64,
     /// Per family.
     pub families: Vec<FamilyCheck>,
-    /// Joint-level limits (speed, torque): reported, not counted in
-    /// `passed`. Absent in plans written before it existed, and when the
-    /// plan's frames cannot be read.
+    /// Joint-level limits (speed, torque), counted in `passed` where the
+    /// plan was made to hold them ([`ExecutabilityReport::counted`]),
+    /// reported otherwise. Absent in plans written before it existed, and
+    /// when the plan's frames cannot be read.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub executability: Option<ExecutabilityReport>,
 }
 
 /// Whether a plan's joint motion is executable by the robot: joint speeds
-/// and static joint torques against the robot's limits. Reported by the
-/// checker; it does not change [`CheckReport::passed`].
+/// and static joint torques against the robot's limits. A limit the plan
+/// was made to hold counts in [`CheckReport::passed`]; the others are
+/// reported.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ExecutabilityReport {
@@ -398,6 +400,13 @@ pub struct ExecutabilityReport {
     /// `joint_speed` and `joint_torque`: the largest excess over the limit
     /// (rad/s, N·m; 0 when within) and where.
     pub families: Vec<FamilyCheck>,
+    /// The families of `families` that count in [`CheckReport::passed`]:
+    /// `joint_speed` when the plan was polished with the joint speeds held
+    /// ([`PolishSection::joint_speed_enforced`]), `joint_torque` when its
+    /// NLPs held the torques; the others are reported only. Empty in plans
+    /// written before it existed.
+    #[serde(default)]
+    pub counted: Vec<String>,
     /// One per unit and joint, unit-major.
     pub joints: Vec<JointExtremes>,
 }

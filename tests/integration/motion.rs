@@ -634,6 +634,51 @@ fn the_checker_reports_executability_without_failing_the_plan() {
 }
 
 #[test]
+fn a_limit_the_plan_was_made_to_hold_counts_in_the_verdict() {
+    // The throwing fixture turns its joints at up to 31 rad/s with its
+    // torques within 31 N·m. Marked as polished with the speeds held, the
+    // same frames fail the check on `joint_speed` alone.
+    let mut p = fixture();
+    p.polish.joint_speed_enforced = true;
+    let r = limms::check::check_plan(&p, 1e-6);
+    let e = r.executability.as_ref().expect("the section is there");
+    assert_eq!(e.counted, ["joint_speed"]);
+    let speed = &e.families[0];
+    assert!(
+        !speed.passed && !r.passed,
+        "an enforced limit decides `passed`"
+    );
+    assert!(r.families.iter().all(|f| f.passed), "nothing else fails");
+    assert_eq!(r.max_violation, speed.max_violation);
+    // --tolerance applies to it like to the other families.
+    let loose = limms::check::check_plan(&p, speed.max_violation + 1e-9);
+    assert!(loose.passed);
+    // Marked as held too, the torques are counted and within the limit.
+    p.polish.joint_torque_enforced = true;
+    let e = limms::check::check_plan(&p, 1e-6).executability.unwrap();
+    assert_eq!(e.counted, ["joint_speed", "joint_torque"]);
+    assert!(e.families[1].passed);
+    // The CLI fails the plan (exit 1) and names the unit, joint, knots and
+    // speed.
+    let dir = temp_dir("enforced-speed-check");
+    let path = dir.join("plan.json");
+    std::fs::write(&path, serde_json::to_string(&p).unwrap()).unwrap();
+    let (code, out, _) = limms(&["check", path.to_str().unwrap()]);
+    assert_eq!(code, 1, "{out}");
+    assert!(out.contains("plan FAILS"), "{out}");
+    let line = out
+        .lines()
+        .find(|l| l.starts_with("joint_speed"))
+        .expect("a joint_speed line");
+    assert!(
+        line.contains("FAIL")
+            && line.contains("unit 0, joint")
+            && line.contains("rad/s (limit 2 rad/s)"),
+        "{line}"
+    );
+}
+
+#[test]
 fn speeds_in_the_report_are_the_knot_differences() {
     let p = fixture();
     let m = unit_motion(&p, 0).unwrap();
