@@ -532,13 +532,13 @@ fn solve_knots(
         crate::formulation::Family::Bounds.index(),
     );
     let worst = v.iter().cloned().fold(0.0, f64::max);
-    if std::env::var("LIMMS_DEBUG").is_ok() {
+    if tracing::enabled!(tracing::Level::DEBUG) {
         let label = match knots {
             [t] => format!("knot {t}"),
             _ => format!("knots {}-{}", knots[0], knots[knots.len() - 1]),
         };
         let (t0, m) = (knots[0], &modes[knots[0]]);
-        eprintln!(
+        tracing::debug!(
             "{label}: {:?} it {} {:.2}s n={} m={} viol {:?} modes@{t0} {:?} {:?} wall {:?} box {:?}",
             sol.status,
             sol.iterations,
@@ -718,7 +718,6 @@ fn seed_from_smaller_team(
     stop: &std::sync::atomic::AtomicBool,
 ) -> (Option<Vec<f64>>, f64) {
     let mut seconds = 0.0;
-    let debug = std::env::var_os("LIMMS_DEBUG").is_some();
     for k in crate::precheck::seed_team(s)..s.units.count {
         if stop.load(std::sync::atomic::Ordering::Relaxed) {
             break;
@@ -735,12 +734,14 @@ fn seed_from_smaller_team(
                 stop,
             );
             seconds += out.seconds;
-            if debug {
-                eprintln!(
-                    "seed with {k} of {} units by relax-and-fix, {} knot(s) per window: {} after {} solve(s) in {:.1} s",
-                    s.units.count, rf.window, out.status, out.solves, out.seconds
-                );
-            }
+            tracing::debug!(
+                "seed with {k} of {} units by relax-and-fix, {} knot(s) per window: {} after {} solve(s) in {:.1} s",
+                s.units.count,
+                rf.window,
+                out.status,
+                out.solves,
+                out.seconds
+            );
             if let Some(x) = out.values {
                 return (Some(x), seconds);
             }
@@ -759,12 +760,12 @@ fn seed_from_smaller_team(
         // iteration 0 needs a first solution.
         let sol = backend.solve(&parked.model, None, &until_first_solution(settings));
         seconds += sol.seconds;
-        if debug {
-            eprintln!(
-                "seed with {k} of {} units: {} in {:.1} s",
-                s.units.count, sol.status, sol.seconds
-            );
-        }
+        tracing::debug!(
+            "seed with {k} of {} units: {} in {:.1} s",
+            s.units.count,
+            sol.status,
+            sol.seconds
+        );
         if let Some(x) = sol.values {
             return (Some(x), seconds);
         }
@@ -807,12 +808,13 @@ fn first_start(
                 &until_first_solution(&settings.first_mip),
                 stop,
             );
-            if std::env::var_os("LIMMS_DEBUG").is_some() {
-                eprintln!(
-                    "relax-and-fix, {} knot(s) per window: {} after {} solve(s) in {:.1} s",
-                    rf.window, out.status, out.solves, out.seconds
-                );
-            }
+            tracing::debug!(
+                "relax-and-fix, {} knot(s) per window: {} after {} solve(s) in {:.1} s",
+                rf.window,
+                out.status,
+                out.solves,
+                out.seconds
+            );
             first_seconds += out.seconds;
             start = out.values;
         }
@@ -1007,11 +1009,9 @@ pub fn run(
             if added == 0 {
                 break (x, sol, search);
             }
-            if std::env::var_os("LIMMS_DEBUG").is_some() {
-                eprintln!(
-                    "iteration {it}: planar-arm rows of {added} (anchor, face) pair(s) added; MIP step again"
-                );
-            }
+            tracing::debug!(
+                "iteration {it}: planar-arm rows of {added} (anchor, face) pair(s) added; MIP step again"
+            );
             rows_added = true;
             let (seed, seconds) = first_start(s, mip, mip_backend, settings, stop);
             start = seed;
@@ -1101,7 +1101,7 @@ pub fn run(
                 });
             }
         }
-        if std::env::var("LIMMS_DEBUG").is_ok() {
+        if tracing::enabled!(tracing::Level::DEBUG) {
             for t in 0..mip.horizon {
                 let mut worst = (0.0f64, String::new());
                 for (i, e) in entries.iter().enumerate().filter(|(_, e)| e.t == t) {
@@ -1110,7 +1110,7 @@ pub fn run(
                         worst = (d, format!("{:?}[{}]", e.what, e.k));
                     }
                 }
-                eprintln!("  residual knot {t}: {:.3} at {}", worst.0, worst.1);
+                tracing::debug!("residual knot {t}: {:.3} at {}", worst.0, worst.1);
             }
         }
         let mut res = residuals(&entries, &x, &states);

@@ -452,9 +452,41 @@ fn quiet_on_broken_pipe() {
     }
 }
 
+/// Sends the library's log events to stderr: `LIMMS_LOG` is a filter of
+/// targets and levels (`debug`, `limms::polish=debug,limms::gait=trace`;
+/// tracing's `Targets` syntax), `LIMMS_DEBUG=1` is short for
+/// `limms=debug`; without either nothing is logged.
+fn init_logging() -> Result<(), Error> {
+    use tracing_subscriber::prelude::*;
+    let spec = match (std::env::var("LIMMS_LOG"), std::env::var_os("LIMMS_DEBUG")) {
+        (Ok(spec), _) => spec,
+        (Err(_), Some(_)) => "limms=debug".to_string(),
+        (Err(_), None) => return Ok(()),
+    };
+    let filter: tracing_subscriber::filter::Targets = spec.parse().map_err(|_| {
+        Error::invalid(
+            "environment",
+            "LIMMS_LOG",
+            &spec,
+            "a level (error, warn, info, debug, trace) or target=level pairs separated by commas",
+        )
+    })?;
+    let layer = tracing_subscriber::fmt::layer()
+        .with_writer(std::io::stderr)
+        .with_ansi(false)
+        .without_time();
+    tracing_subscriber::registry()
+        .with(layer.with_filter(filter))
+        .init();
+    Ok(())
+}
+
 fn main() -> ExitCode {
     quiet_on_broken_pipe();
     let cli = Cli::parse();
+    if let Err(e) = init_logging() {
+        return fail(e);
+    }
     match cli.command {
         Command::Scenarios => {
             let width = builtin_names().iter().map(|n| n.len()).max().unwrap_or(0);

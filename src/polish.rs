@@ -645,16 +645,14 @@ fn solve_knot(
                 .iter()
                 .enumerate()
                 .fold((0, 0.0), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
-        if std::env::var("LIMMS_DEBUG").is_ok() {
-            eprintln!(
-                "polish knot {t}{}: {:?} it {} {:.2}s worst {worst:.2e} ({:?})",
-                if warm { " (warm)" } else { "" },
-                sol.status,
-                sol.iterations,
-                sol.seconds,
-                Family::ALL[worst_family]
-            );
-        }
+        tracing::debug!(
+            "polish knot {t}{}: {:?} it {} {:.2}s worst {worst:.2e} ({:?})",
+            if warm { " (warm)" } else { "" },
+            sol.status,
+            sol.iterations,
+            sol.seconds,
+            Family::ALL[worst_family]
+        );
         let mut st = kv.read(&sol.x);
         st.box_velocity = g.box_velocity.clone();
         // A near miss (an `Acceptable` stop, a failed line search or the
@@ -880,16 +878,14 @@ fn polish_tail(
         let worst = violations(&nb.model, &sol.x)
             .into_iter()
             .fold(0.0, f64::max);
-        if std::env::var("LIMMS_DEBUG").is_ok() {
-            eprintln!(
-                "polish knots {from}-{} coupled{}: {:?} it {} {:.2}s worst {worst:.2e}",
-                t_n - 1,
-                if warm { " (warm)" } else { "" },
-                sol.status,
-                sol.iterations,
-                sol.seconds
-            );
-        }
+        tracing::debug!(
+            "polish knots {from}-{} coupled{}: {:?} it {} {:.2}s worst {worst:.2e}",
+            t_n - 1,
+            if warm { " (warm)" } else { "" },
+            sol.status,
+            sol.iterations,
+            sol.seconds
+        );
         if worst <= TOLERANCE {
             let states = nb.knots[from..].iter().map(|kv| kv.read(&sol.x)).collect();
             let arrivals = nb.knots[from..]

@@ -518,17 +518,15 @@ struct Builder<'a> {
 }
 
 impl Builder<'_> {
-    /// Runs one family of constraints; with `LIMMS_DEBUG` set, reports its size.
+    /// Runs one family of constraints and logs its size (debug level).
     fn stage(&mut self, name: &str, family: fn(&mut Self)) {
         let (rows, cols) = (self.m.rows.len(), self.m.columns.len());
         family(self);
-        if std::env::var_os("LIMMS_DEBUG").is_some() {
-            eprintln!(
-                "mip {name}: {} rows, {} columns",
-                self.m.rows.len() - rows,
-                self.m.columns.len() - cols
-            );
-        }
+        tracing::debug!(
+            "mip {name}: {} rows, {} columns",
+            self.m.rows.len() - rows,
+            self.m.columns.len() - cols
+        );
     }
 
     fn units(&self) -> usize {

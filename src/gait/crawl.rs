@@ -206,10 +206,10 @@ impl Ctx<'_> {
                     if !matches!(result, Err(IkFailure::NotConverged(_))) {
                         break;
                     }
-                    if std::env::var_os("LIMMS_DEBUG_IK").is_some() {
-                        let unit = self.leg(i).unit;
-                        eprintln!("gait: t = {time:.4} s, unit {unit} starts from the plan ({result:?})");
-                    }
+                    tracing::trace!(
+                        "gait: t = {time:.4} s, unit {} starts from the plan ({result:?})",
+                        self.leg(i).unit
+                    );
                     result = solve(body, feet[i], &start());
                 }
                 // The same configuration with each angle nearest the last
@@ -904,12 +904,12 @@ fn walk(ctx: &Ctx, order: &[usize], factor: usize) -> Result<GaitSegment> {
         cycles: Vec::new(),
     };
     let mut s = ctx.knot_state(seg.first_knot);
-    if std::env::var_os("LIMMS_DEBUG_GAIT").is_some() {
-        eprintln!(
-            "gait: knot {} feet {:?} body {:?}",
-            seg.first_knot, s.feet, s.body
-        );
-    }
+    tracing::trace!(
+        "gait: knot {} feet {:?} body {:?}",
+        seg.first_knot,
+        s.feet,
+        s.body
+    );
     w.out.push(ctx.sample(
         ctx.plan.steps[seg.first_knot].time,
         Some(seg.first_knot),
@@ -1067,9 +1067,7 @@ pub(super) fn refine_segment(
         let found = orders.par_iter().find_map_first(|o| {
             walk(&ctx, o, factor)
                 .map_err(|e| {
-                    if std::env::var_os("LIMMS_DEBUG").is_some() {
-                        eprintln!("gait: {e}");
-                    }
+                    tracing::debug!("gait: {e}");
                     if let Ok(mut f) = failure.lock() {
                         f.get_or_insert(e);
                     }

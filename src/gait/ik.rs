@@ -381,8 +381,8 @@ pub fn solve_leg(
         }
     }
     let error = task_error(robot, task, &pose);
-    if std::env::var_os("LIMMS_DEBUG_IK").is_some() && error > TASK_TOLERANCE {
-        eprintln!(
+    if error > TASK_TOLERANCE {
+        tracing::trace!(
             "ik: start error {:.3e} rows {:?}\n    end error {:.3e} rows {:?}",
             task_error(robot, task, start),
             all_rows(robot, task, start, reference, &floor, REGULARISATION),

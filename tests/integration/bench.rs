@@ -75,7 +75,8 @@ fn bench_prints_the_table_and_writes_the_json_report() {
 
 /// `--compare paper` runs the scenario in both configurations, prints the
 /// time ratio, and the paper's configuration solves one NLP over the whole
-/// horizon per ADMM iteration (LIMMS_DEBUG names the knots of every solve)
+/// horizon per ADMM iteration (the `limms::admm` debug log names the knots
+/// of every solve)
 /// where limms's solves one per knot.
 #[test]
 fn bench_compare_paper_runs_a_whole_horizon_nlp_beside_the_per_knot_ones() {
@@ -92,7 +93,7 @@ fn bench_compare_paper_runs_a_whole_horizon_nlp_beside_the_per_knot_ones() {
             "--json",
             json.to_str().unwrap(),
         ])
-        .env("LIMMS_DEBUG", "1")
+        .env("LIMMS_LOG", "limms::admm=debug")
         .output()
         .expect("runs limms");
     let (stdout, stderr) = (
@@ -115,7 +116,12 @@ fn bench_compare_paper_runs_a_whole_horizon_nlp_beside_the_per_knot_ones() {
     );
     // The limms run's log comes first: three per-knot NLPs (3 knots, 1
     // iteration), then the paper run's one NLP over knots 0-2.
-    let lines: Vec<&str> = stderr.lines().collect();
+    const PREFIX: &str = "DEBUG limms::admm: ";
+    let lines: Vec<&str> = stderr
+        .lines()
+        .filter_map(|l| l.strip_prefix(PREFIX))
+        .collect();
+    assert!(!lines.is_empty(), "{stderr}");
     let per_knot: Vec<usize> = (0..lines.len())
         .filter(|&i| lines[i].starts_with("knot "))
         .collect();

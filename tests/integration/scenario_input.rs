@@ -368,3 +368,22 @@ fn mode_rules_are_validated_by_name_and_range() {
     // The valid form parses.
     Scenario::from_toml(&with("unit = 0\nmode = \"leg\""), "rule").unwrap();
 }
+
+/// A log filter that does not parse is bad input (exit 2) naming the
+/// variable, before anything runs or is written.
+#[test]
+fn a_malformed_log_filter_is_an_input_error() {
+    let dir = crate::common::temp_dir("bad-log-filter");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_limms"))
+        .args(["plan", "hardware-lift", "--out", dir.to_str().unwrap()])
+        .env("LIMMS_LOG", "limms=loud")
+        .output()
+        .expect("runs limms");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("LIMMS_LOG") && stderr.contains("limms=loud"),
+        "{stderr}"
+    );
+    assert!(!dir.join("plan.json").exists());
+}
