@@ -1038,8 +1038,9 @@ fn counted_note(e: &limms::output::plan::ExecutabilityReport) -> String {
         "reported, not counted in the verdict".into()
     } else {
         format!(
-            "{} counted in the verdict, as the plan was made to hold them; the rest reported",
-            e.counted.join(" and ")
+            "{} counted in the verdict, as the plan was made to hold {}; the rest reported",
+            e.counted.join(" and "),
+            if e.counted.len() == 1 { "it" } else { "them" }
         )
     }
 }

@@ -19,9 +19,15 @@ use limms::scenario::Scenario;
 /// it, after asserting that it is that scenario, complete and polished to
 /// ≤ 1e-6.
 fn fixture_plan(name: &str) -> (Scenario, Plan, CheckReport) {
+    plan_in_fixture(name, name)
+}
+
+/// [`fixture_plan`] of the fixture `tests/fixtures/FILE.plan.json`, a plan
+/// of built-in scenario `name`.
+fn plan_in_fixture(name: &str, file: &str) -> (Scenario, Plan, CheckReport) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/fixtures")
-        .join(format!("{name}.plan.json"));
+        .join(format!("{file}.plan.json"));
     let p = read_plan(&path).unwrap_or_else(|e| panic!("{name}: {e}"));
     let s = Scenario::load(name).expect("built in");
     assert!(
@@ -198,12 +204,7 @@ fn heavy_box_plan_climbs_the_step_on_four_legs() {
     // by the checker's statics, within the motors' limit (the plan of the
     // same model without it held 58 N·m).
     assert!(p.polish.joint_torque_enforced, "{name}");
-    let worst = p
-        .steps
-        .iter()
-        .flat_map(|st| limms::motion::joint_torques(&s.robot, s.limits.gravity, st))
-        .flatten()
-        .fold(0.0, f64::max);
+    let worst = worst_torque(&s, &p);
     assert!(worst <= s.robot.joint_torque + 1e-6, "{name}: {worst} N·m");
 }
 
@@ -263,6 +264,56 @@ fn chain_to_a_wall(p: &Plan, t: usize, u: usize) -> Option<(usize, usize)> {
         })?;
         seen.push(at);
     }
+}
+
+/// The largest static joint torque of a plan, N·m, by the checker's statics.
+fn worst_torque(s: &Scenario, p: &Plan) -> f64 {
+    p.steps
+        .iter()
+        .flat_map(|st| limms::motion::joint_torques(&s.robot, s.limits.gravity, st))
+        .flatten()
+        .fold(0.0, f64::max)
+}
+
+/// wide-truck planned without and with `--joint-torque enforce` (the
+/// fixtures `wide-truck-torque-reported` and `wide-truck`): without it the
+/// chains hold poses at 165 N·m, five times the motors' 31 N·m; with it the
+/// planner finds other poses for the same two chains, every joint within
+/// the limit, and the checker counts the limit in its verdict. Physics
+/// still agrees (tests/integration/simulate.rs replays the fixture).
+#[test]
+fn holding_the_joint_torque_changes_wide_trucks_plan() {
+    let name = "wide-truck";
+    let (s, free, report) = plan_in_fixture(name, "wide-truck-torque-reported");
+    assert!(report.passed, "{name}: {:#?}", report.families);
+    assert!(!free.polish.joint_torque_enforced);
+    let over = worst_torque(&s, &free);
+    assert!(over > 5.0 * s.robot.joint_torque, "{name}: {over} N·m");
+    let executability = report.executability.expect("the section");
+    assert!(executability.counted.is_empty(), "reported, not counted");
+
+    let (s, held) = checked_plan(name);
+    assert!(held.polish.joint_torque_enforced, "{name}");
+    let worst = worst_torque(&s, &held);
+    assert!(worst <= s.robot.joint_torque + 1e-6, "{name}: {worst} N·m");
+    let report = check_plan(&held, 1e-6);
+    let executability = report.executability.expect("the section");
+    assert_eq!(executability.counted, ["joint_torque"]);
+    assert!(report.passed);
+    // Another plan, not the same poses re-labelled: the units' frames differ.
+    let moved = (0..held.steps.len().min(free.steps.len())).any(|t| {
+        held.steps[t]
+            .units
+            .iter()
+            .zip(&free.steps[t].units)
+            .any(|(a, b)| {
+                a.frames
+                    .iter()
+                    .zip(&b.frames)
+                    .any(|(fa, fb)| (0..3).any(|k| (fa.position[k] - fb.position[k]).abs() > 0.05))
+            })
+    });
+    assert!(moved, "{name}: the same poses");
 }
 
 /// Exp. 4: the truck is too wide for one unit to reach the box from a wall
