@@ -70,7 +70,8 @@ pub struct AdmmSettings {
     pub nlp_split: NlpSplit,
     /// Whether every knot NLP holds the static joint torques to
     /// `robot.joint_torque` ([`crate::formulation::nlp::JointMoment`];
-    /// default false: `limms check` reports them). Polish then holds them
+    /// default true, and `limms check` then counts them; false leaves them
+    /// free and the checker only reports them). Polish then holds them
     /// too.
     pub joint_torque: bool,
 }
@@ -181,7 +182,7 @@ impl Default for AdmmSettings {
                 give_up: None,
             },
             nlp_split: NlpSplit::PerKnot,
-            joint_torque: false,
+            joint_torque: true,
         }
     }
 }

@@ -262,10 +262,11 @@ struct SettingsArgs {
     #[arg(long, value_enum, default_value_t = LimitArg::Report)]
     joint_speed: LimitArg,
     /// Static joint torque limit (`robot.joint_torque`, with the links'
-    /// weights and the loads chained to them): `report` leaves the torques
-    /// free and `limms check` reports them; `enforce` makes every knot NLP
-    /// (ADMM's and polish's) hold each joint's torque within it.
-    #[arg(long, value_enum, default_value_t = LimitArg::Report)]
+    /// weights and the loads chained to them): `enforce` makes every knot
+    /// NLP (ADMM's and polish's) hold each joint's torque within it and
+    /// `limms check` count it; `report` leaves the torques free and the
+    /// checker only reports them.
+    #[arg(long, value_enum, default_value_t = LimitArg::Enforce)]
     joint_torque: LimitArg,
 }
 

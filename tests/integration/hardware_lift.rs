@@ -189,9 +189,9 @@ fn with_the_joint_speed_enforced_the_plan_needs_no_retiming() {
     );
 }
 
-/// `--joint-torque enforce` on the scene with the joint torque limit cut
-/// from 31 to 6 N·m: the default plan holds up to 14.6 N·m, so the planner
-/// must find another one, with every joint's static torque (the links'
+/// The scene with the joint torque limit cut from 31 to 6 N·m: planned
+/// with `--joint-torque report`, it holds up to 14.6 N·m; with the default
+/// `enforce` the planner must find another plan, with every joint's static torque (the links'
 /// weights, the box's force and latch moment) within 6 N·m by the
 /// checker's own statics. It still passes the checker and physics, and
 /// still lifts the box into its goal.
@@ -218,10 +218,10 @@ fn a_tighter_joint_torque_limit_changes_the_plan_and_holds() {
         assert_eq!(code, 0, "{stdout}{stderr}");
         limms::output::read_plan(&out.join("plan.json")).unwrap()
     };
-    let free = plan("reported", &[]);
+    let free = plan("reported", &["--joint-torque", "report"]);
     assert!(worst_torque(&free) > LIMIT + 1.0, "{}", worst_torque(&free));
 
-    let p = plan("enforced", &["--joint-torque", "enforce"]);
+    let p = plan("enforced", &[]);
     assert!(p.polish.joint_torque_enforced && !free.polish.joint_torque_enforced);
     assert!(p.check.passed, "{:#?}", p.check.families);
     assert!(worst_torque(&p) <= LIMIT + 1e-6, "{}", worst_torque(&p));
