@@ -683,11 +683,20 @@ fn run_plan(
         return ExitCode::from(exit::INTERRUPTED);
     }
     if !p.check.passed {
+        let failed: Vec<String> = p
+            .check
+            .failures()
+            .iter()
+            .map(|f| format!("{} ({:.3e}: {})", f.family, f.max_violation, f.worst))
+            .collect();
         eprintln!(
-            "the plan does not pass the checker (max violation {:.3e}); see `limms check {}`",
-            p.check.max_violation,
+            "the plan does not pass the checker: {}; see `limms check {}`",
+            failed.join("; "),
             path.display()
         );
+        if let Some(why) = &p.polish.blocked_by {
+            eprintln!("a joint limit blocks it: {why}");
+        }
         return ExitCode::from(exit::CHECK_FAILED);
     }
     match gait {

@@ -246,7 +246,16 @@ fn plan_until(
     outcome.mip_seconds = last.mip_seconds;
     outcome.nlp_seconds = last.nlp_seconds;
     outcome.converged = last.converged;
+    let blocked_by = if pol.failed_knot.is_some() && !interrupted {
+        let clock = Instant::now();
+        let why = blocking_limit(s, &world, &outcome, &nlp_backend, settings);
+        polish_seconds += clock.elapsed().as_secs_f64();
+        why
+    } else {
+        None
+    };
     let mut plan = assemble(s, &outcome, &pol, stopped_early);
+    plan.polish.blocked_by = blocked_by;
     match sub_knots {
         Some(subs) => {
             for (step, sub) in plan.steps.iter_mut().zip(subs) {
@@ -272,6 +281,58 @@ fn plan_until(
     };
     plan.check = crate::check::check_plan(&plan, settings.check_tolerance);
     Ok(plan)
+}
+
+/// Which held joint limit keeps polish from passing on `outcome`, the
+/// iterate it failed on: each held limit in turn (the torque, then the
+/// speed) is released and polish run again; the first release that makes
+/// it pass names its limit, with the checker's worst excess of the plan
+/// it then makes. `None` when no limit is
+/// held or no release helps.
+fn blocking_limit(
+    s: &Scenario,
+    world: &World,
+    outcome: &AdmmOutcome,
+    nlp_backend: &dyn crate::solve::NlpBackend,
+    settings: &PlanSettings,
+) -> Option<String> {
+    let torque = outcome.joint_torque;
+    let speed = settings.joint_speed == JointSpeed::Enforce;
+    let releases = [
+        ("joint_torque", torque, false, settings.joint_speed),
+        ("joint_speed", speed, torque, JointSpeed::Report),
+    ];
+    for (family, held, keep_torque, joint_speed) in releases {
+        if !held {
+            continue;
+        }
+        let mut released = outcome.clone();
+        released.joint_torque = keep_torque;
+        let pol = polish::polish(
+            s,
+            world,
+            &released,
+            nlp_backend,
+            &settings.polish,
+            PolishScope::UntilFirstFailure,
+            joint_speed,
+        );
+        if pol.failed_knot.is_some() {
+            continue;
+        }
+        let plan = assemble(s, &released, &pol, None);
+        let report = crate::check::check_plan(&plan, settings.check_tolerance);
+        let worst = report
+            .executability
+            .iter()
+            .flat_map(|e| &e.families)
+            .find(|f| f.family == family && !f.passed)?;
+        return Some(format!(
+            "polish passes without holding {family}, and that plan needs {}",
+            worst.worst
+        ));
+    }
+    None
 }
 
 /// The sub-knot of every step of a plan (`None` where a step has none).
@@ -499,6 +560,7 @@ pub fn assemble(
             coupled_from: pol.coupled_from,
             joint_speed_enforced: pol.joint_speed == JointSpeed::Enforce,
             joint_torque_enforced: admm.joint_torque,
+            blocked_by: None,
         },
         stats: Stats {
             mip_solver: String::new(),

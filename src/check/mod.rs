@@ -102,19 +102,19 @@ pub fn check_plan(plan: &Plan, tolerance: f64) -> CheckReport {
     let executability = std::panic::catch_unwind(|| executability(plan, tolerance))
         .ok()
         .flatten();
-    let counted: Vec<&FamilyCheck> = executability
-        .iter()
-        .flat_map(|e| e.families.iter().filter(|f| e.counted.contains(&f.family)))
-        .collect();
-    let verdict = || families.iter().chain(counted.iter().copied());
-    let max_violation = verdict().map(|f| f.max_violation).fold(0.0, f64::max);
-    CheckReport {
-        passed: verdict().all(|f| f.passed),
-        max_violation,
+    let mut report = CheckReport {
+        passed: false,
+        max_violation: 0.0,
         tolerance,
         families,
         executability,
-    }
+    };
+    report.max_violation = report
+        .verdict()
+        .map(|f| f.max_violation)
+        .fold(0.0, f64::max);
+    report.passed = report.failures().is_empty();
+    report
 }
 
 /// The net contact wrench on one box at one knot (see [`box_wrenches`]).

@@ -271,6 +271,14 @@ pub struct PolishSection {
     /// absent in older plans: false).
     #[serde(default)]
     pub joint_torque_enforced: bool,
+    /// When polish failed with a joint limit held: the limit whose release
+    /// lets the same iterate polish, and what that plan needs, as the
+    /// checker's worst excess (`polish passes without holding
+    /// joint_torque, and that plan needs knot 6, unit 0, joint 3: 6.53 N·m
+    /// (limit 3 N·m)`). Absent otherwise, and when releasing the limits
+    /// does not help either.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub blocked_by: Option<String>,
 }
 
 /// Sizes and timings of the run.
@@ -364,9 +372,9 @@ pub struct FamilyCheck {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CheckReport {
-    /// Every family passed.
+    /// Every family of the verdict passed ([`CheckReport::verdict`]).
     pub passed: bool,
-    /// Largest violation over all families.
+    /// Largest violation over the verdict's families.
     pub max_violation: f64,
     /// Tolerance used.
     pub tolerance: f64,
@@ -378,6 +386,23 @@ pub struct CheckReport {
     /// when the plan's frames cannot be read.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub executability: Option<ExecutabilityReport>,
+}
+
+impl CheckReport {
+    /// The families of the verdict, in report order: every family and the
+    /// executability families counted in it.
+    pub fn verdict(&self) -> impl Iterator<Item = &FamilyCheck> {
+        let counted = self
+            .executability
+            .iter()
+            .flat_map(|e| e.families.iter().filter(|f| e.counted.contains(&f.family)));
+        self.families.iter().chain(counted)
+    }
+
+    /// The families of the verdict that fail.
+    pub fn failures(&self) -> Vec<&FamilyCheck> {
+        self.verdict().filter(|f| !f.passed).collect()
+    }
 }
 
 /// Whether a plan's joint motion is executable by the robot: joint speeds

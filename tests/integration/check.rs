@@ -162,6 +162,7 @@ fn envelope(scenario: Scenario, steps: Vec<Step>) -> Plan {
             coupled_from: None,
             joint_speed_enforced: false,
             joint_torque_enforced: false,
+            blocked_by: None,
         },
         stats: Stats {
             mip_solver: String::new(),

@@ -231,3 +231,48 @@ fn a_tighter_joint_torque_limit_changes_the_plan_and_holds() {
     assert_box_inside_goal(s, last.boxes[0].position, "hardware-lift");
     assert!(last.boxes[0].position[2] - s.boxes[0].start[2] >= 0.15 - 1e-6);
 }
+
+/// With the joint torque limit cut to 3 N·m no plan holds it (the lifted
+/// arm needs more): the plan fails the checker (exit 1), and the planner
+/// says which limit blocks it, with the numbers of the plan it makes
+/// without holding it.
+#[test]
+fn a_torque_limit_no_plan_meets_is_named_with_its_numbers() {
+    let dir = temp_dir("hardware-lift-3nm");
+    let scene = dir.join("hardware-lift-3nm.toml");
+    let toml = limms::scenario::builtin("hardware-lift").unwrap().toml;
+    std::fs::write(&scene, format!("{toml}\n[robot]\njoint_torque = 3.0\n")).unwrap();
+    let out = dir.join("out");
+    let (code, stdout, stderr) = limms(&[
+        "plan",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(code, 1, "{stdout}{stderr}");
+    assert!(
+        stderr.contains("the plan does not pass the checker: "),
+        "{stderr}"
+    );
+    let line = stderr
+        .lines()
+        .find(|l| l.starts_with("a joint limit blocks it: "))
+        .unwrap_or_else(|| panic!("no blocking limit named: {stderr}"));
+    assert!(
+        line.contains("without holding joint_torque") && line.contains("N·m (limit 3 N·m)"),
+        "{line}"
+    );
+    let p = limms::output::read_plan(&out.join("plan.json")).unwrap();
+    assert!(!p.check.passed);
+    let why = p.polish.blocked_by.expect("plan.json names it");
+    assert!(line.ends_with(&why), "{line} vs {why}");
+    // The number is the torque that plan needs: above the limit.
+    let needed: f64 = why
+        .split(": ")
+        .last()
+        .and_then(|v| v.split(' ').next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("no torque in {why}"));
+    assert!(needed > 3.0, "{why}");
+}
