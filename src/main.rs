@@ -1073,14 +1073,21 @@ fn print_executability(e: &limms::output::plan::ExecutabilityReport) {
             at(j.torque_knot)
         );
     }
+    // The joint limits alone: `contact_stray` has its own line above.
+    let over: Vec<&str> = e
+        .families
+        .iter()
+        .filter(|f| !f.passed && f.family != "contact_stray")
+        .map(|f| f.family.as_str())
+        .collect();
     println!(
         "limits: joint speed {} rad/s, joint torque {} N·m: {}",
         e.joint_speed_limit,
         e.joint_torque_limit,
-        if e.within_limits {
-            "within"
+        if over.is_empty() {
+            "within".to_string()
         } else {
-            "EXCEEDED"
+            format!("EXCEEDED ({})", over.join(", "))
         }
     );
 }
