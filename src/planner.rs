@@ -287,8 +287,8 @@ fn plan_until(
 /// iterate it failed on: each held limit in turn (the torque, then the
 /// speed) is released and polish run again; the first release that makes
 /// it pass names its limit, with the checker's worst excess of the plan
-/// it then makes. `None` when no limit is
-/// held or no release helps.
+/// it then makes. `None` when no limit is held or no release both passes
+/// and needs more than its limit.
 fn blocking_limit(
     s: &Scenario,
     world: &World,
@@ -322,11 +322,16 @@ fn blocking_limit(
         }
         let plan = assemble(s, &released, &pol, None);
         let report = crate::check::check_plan(&plan, settings.check_tolerance);
-        let worst = report
+        let Some(worst) = report
             .executability
             .iter()
             .flat_map(|e| &e.families)
-            .find(|f| f.family == family && !f.passed)?;
+            .find(|f| f.family == family && !f.passed)
+        else {
+            // Released, the plan still keeps within this limit: it was not
+            // the one that blocked; try the next.
+            continue;
+        };
         return Some(format!(
             "polish passes without holding {family}, and that plan needs {}",
             worst.worst
